@@ -1,0 +1,20 @@
+"""JSON <-> library types for protocol v1 (spec/numerics.md#numbers-in-json).
+
+`OPS` maps each op name to a function of the call's `args` object that returns the
+JSON-ready result. Each area registers its ops in its own module.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable
+
+from . import clip as _clip
+from .codec import encode
+
+OPS: dict[str, Callable[[dict[str, Any]], Any]] = {}
+OPS.update(_clip.OPS)
+
+
+def call(op: str, args: dict[str, Any]) -> Any:
+    """Run one op on decoded JSON args; raises KeyError for an unknown op, CgError for bad input."""
+    return encode(OPS[op](args))

@@ -1,0 +1,89 @@
+"""Decoding of argument values and encoding of results."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+from ..clip import Window
+from ..errors import invalid
+
+NONFINITE = {"NaN": math.nan, "Infinity": math.inf, "-Infinity": -math.inf}
+
+
+def arg(args: dict[str, Any], name: str) -> Any:
+    if not isinstance(args, dict) or name not in args:
+        raise invalid(f"missing argument {name!r}")
+    return args[name]
+
+
+def as_number(v: Any, what: str) -> float:
+    if isinstance(v, bool):
+        raise invalid(f"{what} must be a number, not a boolean")
+    if isinstance(v, (int, float)):
+        return float(v)
+    if isinstance(v, str) and v in NONFINITE:
+        return NONFINITE[v]
+    raise invalid(f"{what} must be a number")
+
+
+def as_int(v: Any, what: str) -> int:
+    if isinstance(v, bool) or not isinstance(v, int):
+        raise invalid(f"{what} must be an integer")
+    return v
+
+
+def as_vector(v: Any, n: int, what: str) -> tuple[float, ...]:
+    if not isinstance(v, list) or len(v) != n:
+        raise invalid(f"{what} must be an array of {n} numbers")
+    return tuple(as_number(c, what) for c in v)
+
+
+def as_enum(v: Any, allowed: tuple[str, ...], what: str) -> str:
+    if not isinstance(v, str) or v not in allowed:
+        raise invalid(f"{what} must be one of {', '.join(allowed)}")
+    return v
+
+
+def as_window(v: Any, what: str) -> Window:
+    if not isinstance(v, dict):
+        raise invalid(f"{what} must be an object with xmin, ymin, xmax, ymax")
+    return Window(*(as_number(arg(v, k), f"{what}.{k}") for k in ("xmin", "ymin", "xmax", "ymax")))
+
+
+def number(args: dict[str, Any], name: str) -> float:
+    return as_number(arg(args, name), name)
+
+
+def integer(args: dict[str, Any], name: str) -> int:
+    return as_int(arg(args, name), name)
+
+
+def point(args: dict[str, Any], name: str) -> tuple[float, float]:
+    return as_vector(arg(args, name), 2, name)  # type: ignore[return-value]
+
+
+def vec3(args: dict[str, Any], name: str) -> tuple[float, float, float]:
+    return as_vector(arg(args, name), 3, name)  # type: ignore[return-value]
+
+
+def window(args: dict[str, Any], name: str) -> Window:
+    return as_window(arg(args, name), name)
+
+
+def enum(args: dict[str, Any], name: str, allowed: tuple[str, ...]) -> str:
+    return as_enum(arg(args, name), allowed, name)
+
+
+def encode(value: Any) -> Any:
+    """Library value -> JSON value: dataclasses to objects, tuples to arrays, non-finite to strings."""
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {f.name: encode(getattr(value, f.name)) for f in dataclasses.fields(value)}
+    if isinstance(value, (list, tuple)):
+        return [encode(v) for v in value]
+    if isinstance(value, dict):
+        return {k: encode(v) for k, v in value.items()}
+    if isinstance(value, float) and not math.isfinite(value):
+        return "NaN" if math.isnan(value) else ("Infinity" if value > 0 else "-Infinity")
+    return value
