@@ -8,11 +8,15 @@ from __future__ import annotations
 
 from typing import Any, Callable
 
+from . import bump as _bump
 from . import clip as _clip
+from . import ppm as _ppm
+from . import texture as _texture
 from .codec import encode
 
 OPS: dict[str, Callable[[dict[str, Any]], Any]] = {}
-OPS.update(_clip.OPS)
+for _area in (_clip, _bump, _texture, _ppm):
+    OPS.update(_area.OPS)
 
 
 def call(op: str, args: dict[str, Any]) -> Any:

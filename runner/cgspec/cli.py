@@ -1,0 +1,155 @@
+"""The `cgspec` command: run, list, validate (DESIGN.md, "The cgspec command")."""
+
+from __future__ import annotations
+
+import argparse
+import fnmatch
+import sys
+import time
+from collections import Counter
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from typing import Optional
+
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+from . import __version__
+from .cases import case_files, display_path, load_cases, vector_set_hash
+from .catalogue import catalogue
+from .impls import available_references, parse_impl
+from .report import RunReport, write_json, write_junit, write_text
+from .run import Implementation, Settings, hello_only, run_implementation
+from .validate import validate_files
+
+
+def _impls(specs: list[str]) -> list[Implementation]:
+    return [parse_impl(s) for s in specs] if specs else available_references()
+
+
+def _select(cases, op_globs: list[str]):
+    if not op_globs:
+        return cases
+    return [c for c in cases if any(fnmatch.fnmatchcase(c.op, g) for g in op_globs)]
+
+
+def cmd_run(a: argparse.Namespace) -> int:
+    files = case_files(a.cases)
+    cases = _select(load_cases(files), a.op)
+    if not cases:
+        print("no cases selected", file=sys.stderr)
+        return 2
+    impls = _impls(a.impl)
+    settings = Settings(level=a.level, timeout=a.timeout, start_timeout=max(a.timeout, a.start_timeout),
+                        window=a.window)
+    rep = RunReport([], a.level, vector_set_hash(files), [display_path(f) for f in files])
+    err = Console(stderr=True)
+    show_progress = err.is_terminal and not a.quiet
+    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  console=err, disable=not show_progress, transient=True) as progress:
+        tasks = {i.label: progress.add_task(i.label, total=len(cases)) for i in impls}
+
+        def one(impl: Implementation):
+            return run_implementation(impl, cases, settings,
+                                      lambda n, t=tasks[impl.label]: progress.advance(t, n))
+
+        with ThreadPoolExecutor(max_workers=len(impls)) as pool:
+            rep.runs = list(pool.map(one, impls))
+    rep.finished = time.time()
+    writers = {"json": write_json, "junit": write_junit}
+    if a.output:
+        with open(a.output, "w", encoding="utf-8") as out:
+            if a.format == "text":
+                write_text(rep, out, a.max_failures, color=False)
+            else:
+                writers[a.format](rep, out)
+        if not a.quiet:
+            write_text(rep, sys.stdout, a.max_failures)
+    elif a.format == "text":
+        write_text(rep, sys.stdout, a.max_failures)
+    else:
+        writers[a.format](rep, sys.stdout)
+    return 0 if rep.ok else 1
+
+
+def cmd_list(a: argparse.Namespace) -> int:
+    cat = catalogue()
+    counts = Counter(c.op for c in load_cases(case_files(a.cases)))
+    impls = _impls(a.impl)
+    hellos = {i.label: hello_only(i, Settings(timeout=a.timeout, start_timeout=a.timeout)) for i in impls}
+    table = Table(title=f"cgspec catalogue {cat.version}")
+    table.add_column("op", style="bold")
+    table.add_column("vectors", justify="right")
+    for label in hellos:
+        table.add_column(label)
+    for name in sorted(set(cat.ops) | set(counts)):
+        marks = []
+        for label, hello in hellos.items():
+            if hello is None:
+                marks.append("[magenta]no hello[/]")
+            else:
+                marks.append("[green]yes[/]" if name in hello.get("ops", []) else "[yellow]no[/]")
+        table.add_row(name if name in cat.ops else f"{name} [red](not in catalogue)[/]", str(counts[name]), *marks)
+    Console().print(table)
+    return 0
+
+
+def cmd_validate(a: argparse.Namespace) -> int:
+    files = case_files(a.cases)
+    problems, n = validate_files(files)
+    for p in problems:
+        print(p)
+    if problems:
+        print(f"{len(problems)} problems in {len(files)} files ({n} cases)")
+        return 1
+    print(f"ok: {len(files)} files, {n} cases, ids unique, every file matches the schema and the catalogue")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="cgspec", description="cgspec conformance runner")
+    p.add_argument("--version", action="version", version=f"cgspec {__version__}")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    def common(sp: argparse.ArgumentParser, impls: bool = True) -> None:
+        sp.add_argument("--cases", action="append", default=[], metavar="PATH",
+                        help="vector file or folder (repeatable; default cases/)")
+        if impls:
+            sp.add_argument("--impl", action="append", default=[], metavar="NAME|LABEL=COMMAND",
+                            help="python, cpp, rust, or LABEL=COMMAND (repeatable; default: every built reference)")
+            sp.add_argument("--timeout", type=float, default=5.0, help="per-call timeout in seconds (default 5)")
+
+    r = sub.add_parser("run", help="run vectors on implementations")
+    common(r)
+    r.add_argument("--op", action="append", default=[], metavar="GLOB", help="only ops matching (repeatable)")
+    r.add_argument("--level", choices=("strict", "tolerant"), default="strict")
+    r.add_argument("--format", choices=("text", "json", "junit"), default="text")
+    r.add_argument("--output", metavar="FILE", help="write the report here (text summary still on stdout)")
+    r.add_argument("--max-failures", type=int, default=25, help="non-passing cases shown per implementation in text")
+    r.add_argument("--start-timeout", type=float, default=10.0, help="seconds to wait for hello (default 10)")
+    r.add_argument("--window", type=int, default=64, help="calls in flight (default 64)")
+    r.add_argument("--quiet", action="store_true", help="no progress bar; with --output, no text summary")
+    r.set_defaults(func=cmd_run)
+
+    ls = sub.add_parser("list", help="ops, vector counts, and which implementations support each")
+    common(ls)
+    ls.set_defaults(func=cmd_list)
+
+    v = sub.add_parser("validate", help="every vector file against the schema and the catalogue")
+    common(v, impls=False)
+    v.set_defaults(func=cmd_validate)
+    return p
+
+
+def main(argv: Optional[list[str]] = None) -> int:
+    a = build_parser().parse_args(argv)
+    try:
+        return a.func(a)
+    except (FileNotFoundError, ValueError) as e:
+        print(f"cgspec: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,262 @@
+"""One implementation process speaking protocol v1 (spec/protocol.md).
+
+The process runs in its own process group; three threads move bytes so that nothing the
+implementation does (not reading stdin, printing forever, never ending a line) can block
+or exhaust the runner: a writer thread feeds stdin, a reader thread turns stdout into
+bounded lines on a bounded queue, and a second reader keeps the newest stderr lines.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import queue
+import signal
+import subprocess
+import threading
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Any, Callable, Optional, Sequence, Union
+
+MAX_MESSAGE = 4 * 1024 * 1024   # a protocol line longer than this is cut and cannot parse
+MAX_DIAG_LINE = 8 * 1024        # diagnostic output kept per line
+MAX_DIAG_CASE = 64 * 1024       # diagnostic output kept per case
+STDOUT_QUEUE = 16               # lines in flight from the reader; it blocks (and so does the child) beyond
+STDERR_KEEP = 256               # newest stderr lines kept between two replies
+
+PROTOCOL_TYPES = ("hello", "result", "error", "unsupported")
+ERROR_CODES = ("invalid_argument", "out_of_range", "degenerate", "malformed")
+
+
+@dataclass
+class Diagnostics:
+    """Non-protocol output attributed to one case, bounded."""
+
+    lines: list[str] = field(default_factory=list)
+    size: int = 0
+    dropped: int = 0
+
+    def add(self, source: str, text: str, cut: bool = False) -> None:
+        if len(text) > MAX_DIAG_LINE:
+            text, cut = text[:MAX_DIAG_LINE], True
+        line = f"[{source}] {text}" + (" [line cut]" if cut else "")
+        if self.size + len(line) > MAX_DIAG_CASE:
+            self.dropped += 1
+            return
+        self.lines.append(line)
+        self.size += len(line)
+
+    def extend(self, other: "Diagnostics") -> None:
+        for line in other.lines:
+            if self.size + len(line) > MAX_DIAG_CASE:
+                self.dropped += 1
+            else:
+                self.lines.append(line)
+                self.size += len(line)
+        self.dropped += other.dropped
+
+    def render(self) -> list[str]:
+        out = list(self.lines)
+        if self.dropped:
+            out.append(f"[runner] {self.dropped} more lines of output not kept (limit {MAX_DIAG_CASE} bytes per case)")
+        return out
+
+
+class Event:
+    LINE = "line"
+    EOF = "eof"
+
+
+def _read_lines(stream, sink: Callable[[bytes, bool], None], max_len: int) -> None:
+    """Split a byte stream into lines, keeping at most max_len bytes of each."""
+    buf = bytearray()
+    cut = False
+    fd = stream.fileno()
+    try:
+        while True:
+            chunk = os.read(fd, 65536)
+            if not chunk:
+                break
+            start = 0
+            while True:
+                nl = chunk.find(b"\n", start)
+                piece = chunk[start:] if nl < 0 else chunk[start:nl]
+                room = max_len - len(buf)
+                if len(piece) > room:
+                    buf += piece[:max(room, 0)]
+                    cut = True
+                else:
+                    buf += piece
+                if nl < 0:
+                    break
+                sink(bytes(buf), cut)
+                buf.clear()
+                cut = False
+                start = nl + 1
+    except (OSError, ValueError):
+        pass
+    if buf:
+        sink(bytes(buf), cut)
+
+
+@dataclass
+class Reply:
+    """A parsed protocol message from the implementation."""
+
+    msg: dict[str, Any]
+
+    @property
+    def type(self) -> str:
+        return self.msg["type"]
+
+
+def parse_protocol(line: str) -> Optional[dict[str, Any]]:
+    """The message if the line is a protocol message, else None (it is diagnostic output)."""
+    try:
+        msg = json.loads(line)
+    except (ValueError, RecursionError):
+        return None
+    if isinstance(msg, dict) and msg.get("type") in PROTOCOL_TYPES:
+        return msg
+    return None
+
+
+def shape_error(msg: dict[str, Any]) -> Optional[str]:
+    """Why a reply message (not hello) has the wrong shape, or None."""
+    cid = msg.get("id")
+    if not isinstance(cid, int) or isinstance(cid, bool):
+        return f"a {msg['type']} message without an integer id"
+    if msg["type"] == "result" and "value" not in msg:
+        return "a result message without a value"
+    if msg["type"] == "error":
+        if msg.get("code") not in ERROR_CODES:
+            return f"an error message with code {msg.get('code')!r}, not one of the closed list"
+        if "detail" in msg and not isinstance(msg["detail"], str):
+            return "an error message whose detail is not a string"
+    return None
+
+
+class Process:
+    """A running implementation: send lines, receive events, kill the whole group."""
+
+    def __init__(self, command: Union[str, Sequence[str]], cwd: Optional[str] = None,
+                 env: Optional[dict[str, str]] = None, preexec_fn: Optional[Callable[[], None]] = None):
+        shell = isinstance(command, str)
+        self.proc = subprocess.Popen(
+            command, shell=shell, cwd=cwd, env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE, start_new_session=True, bufsize=0, preexec_fn=preexec_fn)
+        self.events: "queue.Queue[tuple[str, str, bool]]" = queue.Queue(maxsize=STDOUT_QUEUE)
+        self.stderr: deque[tuple[str, bool]] = deque(maxlen=STDERR_KEEP)
+        self.stderr_lock = threading.Lock()
+        self.stderr_dropped = 0
+        self._outbox: "queue.Queue[Optional[bytes]]" = queue.Queue()
+        self._alive = True
+        self._threads = [
+            threading.Thread(target=self._pump_stdout, daemon=True),
+            threading.Thread(target=self._pump_stderr, daemon=True),
+            threading.Thread(target=self._pump_stdin, daemon=True),
+        ]
+        for t in self._threads:
+            t.start()
+
+    # --- threads -----------------------------------------------------------------
+    def _pump_stdout(self) -> None:
+        def sink(raw: bytes, cut: bool) -> None:
+            self._put((Event.LINE, raw.decode("utf-8", errors="replace"), cut))
+        _read_lines(self.proc.stdout, sink, MAX_MESSAGE)
+        self._put((Event.EOF, "", False))
+
+    def _put(self, ev: tuple[str, str, bool]) -> None:
+        while self._alive:
+            try:
+                self.events.put(ev, timeout=0.1)
+                return
+            except queue.Full:
+                continue
+
+    def _pump_stderr(self) -> None:
+        def sink(raw: bytes, cut: bool) -> None:
+            text = raw[:MAX_DIAG_LINE].decode("utf-8", errors="replace")
+            with self.stderr_lock:
+                if len(self.stderr) == self.stderr.maxlen:
+                    self.stderr_dropped += 1
+                self.stderr.append((text, cut or len(raw) > MAX_DIAG_LINE))
+        _read_lines(self.proc.stderr, sink, MAX_DIAG_LINE + 1)
+
+    def _pump_stdin(self) -> None:
+        while True:
+            data = self._outbox.get()
+            if data is None:
+                break
+            try:
+                self.proc.stdin.write(data)
+                self.proc.stdin.flush()
+            except (BrokenPipeError, OSError, ValueError):
+                break
+        try:
+            self.proc.stdin.close()
+        except (OSError, ValueError):
+            pass
+
+    # --- API -------------------------------------------------------------------------
+    def send(self, msg: dict[str, Any]) -> None:
+        self._outbox.put((json.dumps(msg, allow_nan=False, separators=(",", ":")) + "\n").encode())
+
+    def close_stdin(self) -> None:
+        self._outbox.put(None)
+
+    def next_event(self, timeout: float) -> Optional[tuple[str, str, bool]]:
+        try:
+            return self.events.get(timeout=max(timeout, 0.0))
+        except queue.Empty:
+            return None
+
+    def drain_stderr(self, diag: Diagnostics) -> None:
+        with self.stderr_lock:
+            lines = list(self.stderr)
+            self.stderr.clear()
+            dropped, self.stderr_dropped = self.stderr_dropped, 0
+        for text, cut in lines:
+            diag.add("stderr", text, cut)
+        diag.dropped += dropped
+
+    def exit_description(self) -> str:
+        code = self.proc.poll()
+        if code is None:
+            return "still running"
+        if code < 0:
+            try:
+                return f"killed by signal {signal.Signals(-code).name}"
+            except ValueError:
+                return f"killed by signal {-code}"
+        return f"exited with status {code}"
+
+    def wait_exit(self, timeout: float) -> Optional[int]:
+        try:
+            return self.proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            return None
+
+    def kill(self) -> None:
+        self._alive = False
+        try:
+            os.killpg(self.proc.pid, signal.SIGKILL)
+        except (ProcessLookupError, PermissionError):
+            pass
+        try:
+            self.proc.kill()
+        except OSError:
+            pass
+        self.proc.wait()
+        self._outbox.put(None)
+        for stream in (self.proc.stdout, self.proc.stderr):
+            try:
+                stream.close()
+            except OSError:
+                pass
+
+
+def wait_for(proc: Process, deadline: float) -> Optional[tuple[str, str, bool]]:
+    """The next stdout event before the deadline (monotonic), or None on timeout."""
+    return proc.next_event(deadline - time.monotonic())

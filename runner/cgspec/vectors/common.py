@@ -1,0 +1,44 @@
+"""Shared by the generators: JSON encoding of doubles and deterministic file writing."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+from ..paths import CASES
+
+
+def enc(value: Any) -> Any:
+    """Non-finite doubles become the strings of spec/numerics.md; tuples become lists."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return "NaN" if math.isnan(value) else ("Infinity" if value > 0 else "-Infinity")
+    if isinstance(value, (list, tuple)):
+        return [enc(v) for v in value]
+    if isinstance(value, dict):
+        return {k: enc(v) for k, v in value.items()}
+    return value
+
+
+def window(xmin: float, ymin: float, xmax: float, ymax: float) -> dict[str, float]:
+    return {"xmin": xmin, "ymin": ymin, "xmax": xmax, "ymax": ymax}
+
+
+def write_case_file(relpath: str, op: str, spec: str, notes: dict[str, str],
+                    cases: list[dict[str, Any]]) -> Path:
+    """Write cases/<relpath> deterministically (same input, same bytes)."""
+    ids = [c["id"] for c in cases]
+    dup = {i for i in ids if ids.count(i) > 1}
+    if dup:
+        raise ValueError(f"duplicate ids in {relpath}: {sorted(dup)}")
+    used = {f for c in cases for f in c.get("flags", [])}
+    missing = used - set(notes)
+    if missing:
+        raise ValueError(f"{relpath}: flags without a note: {sorted(missing)}")
+    doc = {"op": op, "spec": spec, "notes": dict(sorted(notes.items())), "cases": enc(cases)}
+    path = CASES / relpath
+    path.parent.mkdir(parents=True, exist_ok=True)
+    text = json.dumps(doc, indent=1, ensure_ascii=False, allow_nan=False)
+    path.write_text(text + "\n", encoding="utf-8")
+    return path
