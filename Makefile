@@ -1,0 +1,91 @@
+# cgspec: the entry point for people and CI. `make test` on a fresh Debian machine installs
+# what is missing (apt packages, a venv with pinned pip packages, cargo crates), builds the
+# three reference implementations, runs their native tests, validates the vectors, tests
+# the runner and runs the conformance matrix. Every step is idempotent and quick when done.
+
+SHELL      := /bin/bash
+.SHELLFLAGS := -eu -o pipefail -c
+VENV       := .venv
+PY         := $(VENV)/bin/python
+CGSPEC     := $(VENV)/bin/cgspec
+STAMP      := $(VENV)/.installed
+CPP_BUILD  := build/cpp
+CARGO      ?= cargo
+RUST_MANIFEST := impl-rust/Cargo.toml
+APT_PACKAGES := cmake ninja-build g++ nlohmann-json3-dev libgtest-dev
+SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+IMPLS      := --impl python --impl cpp --impl rust
+
+.PHONY: help setup apt-deps venv build build-cpp build-rust test test-python test-cpp test-rust \
+        test-runner validate conformance vectors vectors-check clean
+
+help:
+	@echo "make test         every language's tests, vector validation, runner tests, conformance"
+	@echo "make conformance  build the three implementations and print the op x implementation matrix"
+	@echo "make vectors      regenerate the oracle-generated vector files"
+	@echo "make clean        remove build output (keeps the venv)"
+
+# --- setup ----------------------------------------------------------------------------
+apt-deps:
+	@missing=$$(for p in $(APT_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing apt packages: $$missing"; \
+	  $(SUDO) apt-get update -qq && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	fi
+	@command -v $(CARGO) >/dev/null || { echo "cargo not found: install Rust (rustup) first"; exit 1; }
+
+$(STAMP): requirements.txt runner/pyproject.toml impl-python/pyproject.toml
+	python3 -m venv $(VENV)
+	$(VENV)/bin/pip install -q --disable-pip-version-check -r requirements.txt
+	$(VENV)/bin/pip install -q --disable-pip-version-check --no-deps --no-build-isolation -e runner -e impl-python
+	touch $@
+
+venv: $(STAMP)
+
+setup: apt-deps venv
+
+# --- build ----------------------------------------------------------------------------
+build: build-cpp build-rust
+
+$(CPP_BUILD)/build.ninja: impl-cpp/CMakeLists.txt | apt-deps
+	cmake -S impl-cpp -B $(CPP_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+build-cpp: apt-deps $(CPP_BUILD)/build.ninja
+	cmake --build $(CPP_BUILD) -j2
+
+build-rust: apt-deps
+	$(CARGO) build --release --quiet --manifest-path $(RUST_MANIFEST)
+
+# --- tests ----------------------------------------------------------------------------
+test: test-python test-cpp test-rust validate vectors-check test-runner conformance
+
+test-python: venv
+	$(PY) -m pytest -q impl-python/tests
+
+test-cpp: build-cpp
+	ctest --test-dir $(CPP_BUILD) --output-on-failure -j2
+
+test-rust: build-rust
+	$(CARGO) test --release --quiet --manifest-path $(RUST_MANIFEST)
+
+validate: venv
+	$(CGSPEC) validate
+
+test-runner: venv
+	$(PY) -m pytest -q runner/tests
+
+conformance: venv build
+	$(CGSPEC) run $(IMPLS) --quiet --max-failures 10
+
+# --- vectors --------------------------------------------------------------------------
+VECTOR_AREAS := $(patsubst runner/cgspec/vectors/hand_%.py,%,$(wildcard runner/cgspec/vectors/hand_*.py))
+
+vectors: venv
+	@for area in $(VECTOR_AREAS); do echo "generating $$area"; $(PY) -m cgspec.vectors.$$area; done
+
+# The committed oracle vectors must be exactly what the generators write.
+vectors-check: vectors
+	@git diff --exit-code --stat -- cases/ || { echo "cases/ differs from what the generators write: run make vectors and commit"; exit 1; }
+
+clean:
+	rm -rf build impl-rust/target
