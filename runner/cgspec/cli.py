@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import fnmatch
+import json
 import sys
 import time
 from collections import Counter
@@ -107,14 +108,60 @@ def cmd_validate(a: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_fuzz(a: argparse.Namespace) -> int:
+    from .client import Client
+    from .fuzz import PROFILES, fuzz_op, write_regression
+
+    cat = catalogue()
+    ops = [o for o in sorted(cat.ops) if not a.op or any(fnmatch.fnmatchcase(o, g) for g in a.op)]
+    if not ops:
+        print("no ops selected", file=sys.stderr)
+        return 2
+    impls = _impls(a.impl)
+    examples = a.examples or PROFILES[a.profile]
+    settings = Settings(level=a.level, timeout=a.timeout, start_timeout=max(a.timeout, 10.0))
+    clients = [Client(i, settings) for i in impls]
+    console = Console()
+    console.print(f"cgspec fuzz · profile {a.profile} · {examples} examples per op (+{max(examples // 4, 20)} "
+                  f"non-finite) · seed {a.seed} · level {a.level} · {', '.join(i.label for i in impls)}")
+    table = Table(title="differential fuzzing")
+    for col in ("op", "inputs", "examples", "compared", "examples/s", "result"):
+        table.add_column(col)
+    found = 0
+    total_examples, total_seconds = 0, 0.0
+    try:
+        for op in ops:
+            for nonfinite in (False, True):
+                n = max(examples // 4, 20) if nonfinite else examples
+                f = fuzz_op(op, clients, n, a.seed, a.level, nonfinite)
+                total_examples += f.examples
+                total_seconds += f.seconds
+                verdict = "[green]agree[/]"
+                if f.problem:
+                    found += 1
+                    where = write_regression(f, a.seed) if a.write else "not written (--no-write)"
+                    verdict = f"[red]{f.problem}[/]\n  args {json.dumps(f.args)[:300]}\n  → {where}"
+                table.add_row(op, "non-finite" if nonfinite else "finite", str(f.examples), str(f.compared),
+                              f"{f.rate:.0f}", verdict)
+    finally:
+        for c in clients:
+            c.close()
+    console.print(table)
+    rate = total_examples / total_seconds if total_seconds else 0.0
+    console.print(f"{total_examples} differential examples in {total_seconds:.1f} s: "
+                  f"{rate:.0f} examples/s across {len(impls)} implementations; {found} problems")
+    return 1 if found else 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="cgspec", description="cgspec conformance runner")
     p.add_argument("--version", action="version", version=f"cgspec {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
 
-    def common(sp: argparse.ArgumentParser, impls: bool = True) -> None:
-        sp.add_argument("--cases", action="append", default=[], metavar="PATH",
-                        help="vector file or folder (repeatable; default cases/)")
+    def common(sp: argparse.ArgumentParser, impls: bool = True, cases: bool = True) -> None:
+        if cases:
+            sp.add_argument("--cases", action="append", default=[], metavar="PATH",
+                            help="vector file or folder (repeatable; default cases/)")
         if impls:
             sp.add_argument("--impl", action="append", default=[], metavar="NAME|LABEL=COMMAND",
                             help="python, cpp, rust, or LABEL=COMMAND (repeatable; default: every built reference)")
@@ -139,6 +186,17 @@ def build_parser() -> argparse.ArgumentParser:
     v = sub.add_parser("validate", help="every vector file against the schema and the catalogue")
     common(v, impls=False)
     v.set_defaults(func=cmd_validate)
+
+    fz = sub.add_parser("fuzz", help="differential fuzzing across implementations (hypothesis)")
+    common(fz, cases=False)
+    fz.add_argument("--op", action="append", default=[], metavar="GLOB", help="only ops matching (repeatable)")
+    fz.add_argument("--examples", type=int, default=0, help="examples per op (default: the profile's)")
+    fz.add_argument("--seed", type=int, default=0, help="hypothesis seed (default 0)")
+    fz.add_argument("--level", choices=("strict", "tolerant"), default="strict")
+    fz.add_argument("--profile", choices=("ci", "long"), default="ci")
+    fz.add_argument("--no-write", dest="write", action="store_false",
+                    help="do not write shrunk failures as regression vectors")
+    fz.set_defaults(func=cmd_fuzz)
     return p
 
 

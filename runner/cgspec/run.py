@@ -10,7 +10,7 @@ from typing import Any, Callable, Optional
 from .cases import Case
 from .catalogue import Catalogue, catalogue
 from .compare import Diff, compare
-from .session import Diagnostics, Event, Process, parse_protocol, shape_error
+from .session import Diagnostics, Process, await_reply, greet
 
 OUTCOMES = ("pass", "acceptable", "fail", "error-mismatch", "unsupported", "crash", "timeout", "protocol-error")
 PASSING = ("pass", "acceptable")
@@ -114,31 +114,15 @@ class _Runner:
         except OSError as e:
             self.proc = None
             return False, "crash", f"could not start: {e}"
-        self.proc.send({"type": "hello", "protocol": 1})
-        deadline = time.monotonic() + self.s.start_timeout
         diag = Diagnostics()
-        while True:
-            ev = self.proc.next_event(deadline - time.monotonic())
-            if ev is None:
-                self.stop(diag)
-                return False, "timeout", f"no hello reply within {self.s.start_timeout:g} s"
-            kind, line, cut = ev
-            if kind == Event.EOF:
-                self.proc.wait_exit(1.0)
-                why = self.proc.exit_description()
-                self.stop(diag)
-                return False, "crash", f"no hello reply: the process {why}"
-            msg = None if cut else parse_protocol(line)
-            if msg is None:
-                diag.add("stdout", line, cut)
-                continue
-            if msg["type"] != "hello" or msg.get("protocol") != 1 or not isinstance(msg.get("ops"), list):
-                self.stop(diag)
-                return False, "protocol-error", f"bad hello reply: {line[:200]}"
-            self.hello = msg
-            self.ops = {o for o in msg["ops"] if isinstance(o, str)}
-            self.start_diag.extend(diag)
-            return True, "", ""
+        hello, failure = greet(self.proc, self.s.start_timeout, diag)
+        if failure is not None:
+            self.stop(diag)
+            return False, failure[0], failure[1]
+        self.hello = hello
+        self.ops = {o for o in hello["ops"] if isinstance(o, str)}
+        self.start_diag.extend(diag)
+        return True, "", ""
 
     def stop(self, diag: Optional[Diagnostics] = None) -> None:
         if self.proc is not None:
@@ -203,36 +187,7 @@ class _Runner:
                 self.start_diag = Diagnostics()
             started = max(sent_at, self.head_since)
             deadline = started + self.s.timeout
-            failure: Optional[tuple[str, str]] = None
-            reply: Optional[dict[str, Any]] = None
-            while True:
-                ev = self.proc.next_event(deadline - time.monotonic())
-                if ev is None:
-                    failure = ("timeout", f"no reply within {self.s.timeout:g} s")
-                    break
-                kind, line, cut = ev
-                if kind == Event.EOF:
-                    self.proc.wait_exit(1.0)
-                    failure = ("crash", f"the process {self.proc.exit_description()} while a reply was awaited")
-                    break
-                msg = None if cut else parse_protocol(line)
-                if msg is None:
-                    diag.add("stdout", line, cut)
-                    continue
-                if msg["type"] == "hello":
-                    failure = ("protocol-error", "a hello message in the middle of the session")
-                    break
-                bad = shape_error(msg)
-                if bad:
-                    failure = ("protocol-error", bad)
-                    break
-                if msg["id"] != head_id:
-                    failure = ("protocol-error", f"reply with id {msg['id']} while id {head_id} was awaited "
-                                                 "(replies must come in request order)")
-                    break
-                reply = msg
-                break
-            self.proc.drain_stderr(diag)
+            reply, failure = await_reply(self.proc, head_id, deadline, diag)
             inflight.popleft()
             self.head_since = time.monotonic()
             elapsed = self.head_since - started

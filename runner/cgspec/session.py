@@ -257,6 +257,54 @@ class Process:
                 pass
 
 
-def wait_for(proc: Process, deadline: float) -> Optional[tuple[str, str, bool]]:
-    """The next stdout event before the deadline (monotonic), or None on timeout."""
-    return proc.next_event(deadline - time.monotonic())
+Failure = tuple[str, str]   # (outcome, reason): "crash" | "timeout" | "protocol-error"
+
+
+def greet(proc: Process, timeout: float, diag: Diagnostics) -> tuple[Optional[dict[str, Any]], Optional[Failure]]:
+    """Send hello and wait for the implementation's; (hello, None) or (None, failure)."""
+    proc.send({"type": "hello", "protocol": 1})
+    deadline = time.monotonic() + timeout
+    while True:
+        ev = proc.next_event(deadline - time.monotonic())
+        if ev is None:
+            return None, ("timeout", f"no hello reply within {timeout:g} s")
+        kind, line, cut = ev
+        if kind == Event.EOF:
+            proc.wait_exit(1.0)
+            return None, ("crash", f"no hello reply: the process {proc.exit_description()}")
+        msg = None if cut else parse_protocol(line)
+        if msg is None:
+            diag.add("stdout", line, cut)
+            continue
+        if msg["type"] != "hello" or msg.get("protocol") != 1 or not isinstance(msg.get("ops"), list):
+            return None, ("protocol-error", f"bad hello reply: {line[:200]}")
+        return msg, None
+
+
+def await_reply(proc: Process, cid: int, deadline: float,
+                diag: Diagnostics) -> tuple[Optional[dict[str, Any]], Optional[Failure]]:
+    """Wait for the reply to call `cid`, keeping other output in diag; (reply, None) or (None, failure)."""
+    try:
+        while True:
+            ev = proc.next_event(deadline - time.monotonic())
+            if ev is None:
+                return None, ("timeout", "no reply within the per-call timeout")
+            kind, line, cut = ev
+            if kind == Event.EOF:
+                proc.wait_exit(1.0)
+                return None, ("crash", f"the process {proc.exit_description()} while a reply was awaited")
+            msg = None if cut else parse_protocol(line)
+            if msg is None:
+                diag.add("stdout", line, cut)
+                continue
+            if msg["type"] == "hello":
+                return None, ("protocol-error", "a hello message in the middle of the session")
+            bad = shape_error(msg)
+            if bad:
+                return None, ("protocol-error", bad)
+            if msg["id"] != cid:
+                return None, ("protocol-error", f"reply with id {msg['id']} while id {cid} was awaited "
+                                                "(replies must come in request order)")
+            return msg, None
+    finally:
+        proc.drain_stderr(diag)

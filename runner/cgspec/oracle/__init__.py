@@ -1,2 +1,30 @@
 """Independent oracles: exact rational (fractions.Fraction) or mpmath computations that share
-no code with any reference implementation. Vector generators take expected values from here."""
+no code with any reference implementation. Vector generators take expected values from here.
+
+Each area module may define `spec_call(op, args) -> ("result", value) | ("error", code)`:
+what a conforming implementation replies, computed independently. `spec_call` below
+dispatches to it, so `cgspec fuzz` can give a shrunk regression its expected value.
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import Any, Optional
+
+AREA_MODULES = {"clip": "clip", "bump": "bump", "texture": "texture", "uv": "texture", "ppm": "ppm"}
+
+
+def spec_call(op: str, args: Any) -> Optional[tuple[str, Any]]:
+    """The oracle's answer for op, or None where no oracle covers it."""
+    name = AREA_MODULES.get(op.split(".", 1)[0])
+    if name is None:
+        return None
+    try:
+        module = importlib.import_module(f"{__name__}.{name}")
+    except ImportError:
+        return None
+    fn = getattr(module, "spec_call", None)
+    ops = getattr(module, "SPEC_OPS", None)
+    if fn is None or (ops is not None and op not in ops):
+        return None
+    return fn(op, args)

@@ -1,0 +1,239 @@
+"""Hypothesis strategies for every op's arguments, importable by graders for their own properties.
+
+`args_for(op)` builds a strategy of the op's `args` object: from the argument types in the
+op catalogue, with the edge-biased values each area needs (window boundaries and one ulp
+either side, corners, ±0, subnormals, ±huge, integer grids, int32 limits, period
+boundaries, sphere poles and seams). With `nonfinite=True` the doubles also include the
+strings "NaN", "Infinity" and "-Infinity" of spec/numerics.md.
+
+    from hypothesis import given
+    from cgspec.strategies import args_for
+
+    @given(args_for("clip.liang_barsky"))
+    def test_my_property(args): ...
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Callable
+
+from hypothesis import strategies as st
+
+from .catalogue import catalogue
+
+INT32_MIN, INT32_MAX = -2147483648, 2147483647
+SUBNORMALS = [5e-324, -5e-324, 2.2250738585072009e-308, -1e-310]
+HUGE = [1e300, -1e300, 1.7e308, -1.7e308, 1.7976931348623157e308, -1.7976931348623157e308]
+NONFINITE = ["NaN", "Infinity", "-Infinity"]
+
+
+def nudge(x: float) -> st.SearchStrategy[float]:
+    """x, or one or two ulps either side of it (never past the largest finite double)."""
+    up = math.nextafter(x, math.inf)
+    down = math.nextafter(x, -math.inf)
+    near = [x, up, down, math.nextafter(up, math.inf), math.nextafter(down, -math.inf)]
+    return st.sampled_from([v for v in near if math.isfinite(v)])
+
+
+def special_doubles() -> st.SearchStrategy[float]:
+    return st.sampled_from([0.0, -0.0, 1.0, -1.0, 0.5, -0.5] + SUBNORMALS + HUGE)
+
+
+def doubles(nonfinite: bool = False, magnitude: float = 1e6) -> st.SearchStrategy[Any]:
+    """Edge-biased doubles: specials, small integers, dyadics, moderate and any finite values."""
+    parts = [
+        special_doubles(),
+        st.integers(-64, 64).map(float),
+        st.integers(-4096, 4096).map(lambda i: i / 16.0),
+        st.floats(-magnitude, magnitude, allow_nan=False, allow_infinity=False),
+        st.floats(allow_nan=False, allow_infinity=False),
+    ]
+    if nonfinite:
+        parts.append(st.sampled_from(NONFINITE))
+    return st.one_of(*parts)
+
+
+def int32s() -> st.SearchStrategy[int]:
+    edges = [0, 1, -1, 24, 25, 26, -24, -25, -26, 49, 50, 51, -49, -50, -51, INT32_MIN, INT32_MAX,
+             INT32_MIN + 1, INT32_MAX - 1]
+    return st.one_of(st.sampled_from(edges), st.integers(-1000, 1000), st.integers(INT32_MIN, INT32_MAX))
+
+
+# --- clipping ------------------------------------------------------------------------
+
+@st.composite
+def windows(draw, nonfinite: bool = False) -> dict[str, Any]:
+    """Valid windows mostly (zero width and height included), inverted or non-finite now and then."""
+    kind = draw(st.sampled_from(["unit", "grid", "any", "any", "zero-width", "zero-height", "inverted"]
+                                + (["nonfinite"] if nonfinite else [])))
+    if kind == "unit":
+        return {"xmin": 0.0, "ymin": 0.0, "xmax": 10.0, "ymax": 10.0}
+    if kind == "nonfinite":
+        w = draw(windows())
+        w[draw(st.sampled_from(["xmin", "ymin", "xmax", "ymax"]))] = draw(st.sampled_from(NONFINITE))
+        return w
+    coord = st.integers(-20, 20).map(float) if kind == "grid" else doubles(magnitude=1e4)
+    xs = sorted([draw(coord), draw(coord)])
+    ys = sorted([draw(coord), draw(coord)])
+    if kind == "zero-width":
+        xs[1] = xs[0]
+    if kind == "zero-height":
+        ys[1] = ys[0]
+    if kind == "inverted":
+        xs.reverse()
+        if xs[0] == xs[1]:
+            xs[0] = math.nextafter(xs[0], math.inf)
+    return {"xmin": xs[0], "ymin": ys[0], "xmax": xs[1], "ymax": ys[1]}
+
+
+def _finite_window(w: dict[str, Any]) -> bool:
+    return all(isinstance(v, float) and math.isfinite(v) for v in w.values())
+
+
+@st.composite
+def near_window(draw, w: dict[str, Any], nonfinite: bool = False) -> list[Any]:
+    """A point placed with respect to w: on an edge or corner, one ulp either side, inside, outside."""
+    if not _finite_window(w):
+        return [draw(doubles(nonfinite)), draw(doubles(nonfinite))]
+    xs = sorted([w["xmin"], w["xmax"]])   # sorted: inverted windows are generated too
+    ys = sorted([w["ymin"], w["ymax"]])
+    span = max(xs[1] - xs[0], ys[1] - ys[0], 1.0)
+    if not math.isfinite(span):
+        span = 1.0
+
+    def axis(lo: float, hi: float) -> st.SearchStrategy[float]:
+        return st.one_of(
+            st.sampled_from([lo, hi]).flatmap(nudge),
+            st.floats(lo, hi, allow_nan=False) if lo < hi else st.just(lo),
+            st.floats(lo - 2 * span, hi + 2 * span, allow_nan=False, allow_infinity=False),
+            st.integers(-3, 3).map(lambda k: lo + k * span / 2),
+        )
+    p = [draw(axis(*xs)), draw(axis(*ys))]
+    if nonfinite and draw(st.integers(0, 9)) == 0:
+        p[draw(st.integers(0, 1))] = draw(st.sampled_from(NONFINITE))
+    return p
+
+
+@st.composite
+def segment_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    w = draw(windows(nonfinite))
+    style = draw(st.sampled_from(["near", "near", "near", "any", "corner-line", "huge"]))
+    if style == "any":
+        p0 = [draw(doubles(nonfinite)), draw(doubles(nonfinite))]
+        p1 = [draw(doubles(nonfinite)), draw(doubles(nonfinite))]
+    elif style == "huge":
+        p0 = [draw(st.sampled_from(HUGE)), draw(doubles())]
+        p1 = [draw(st.sampled_from(HUGE)), draw(doubles())]
+    elif style == "corner-line" and _finite_window(w):
+        # a line through a corner (or one ulp off it), extended both ways
+        cx = draw(st.sampled_from([w["xmin"], w["xmax"]]).flatmap(nudge))
+        cy = draw(st.sampled_from([w["ymin"], w["ymax"]]).flatmap(nudge))
+        dx = draw(st.integers(-4, 4).map(float))
+        dy = draw(st.integers(-4, 4).map(float))
+        a = draw(st.sampled_from([0.5, 1.0, 2.0, 3.0]))
+        p0 = [cx - a * dx, cy - a * dy]
+        p1 = [cx + a * dx, cy + a * dy]
+    else:
+        p0 = draw(near_window(w, nonfinite))
+        p1 = draw(st.one_of(near_window(w, nonfinite), st.just(list(p0))))
+    if draw(st.booleans()):
+        p0, p1 = p1, p0
+    return {"p0": p0, "p1": p1, "window": w}
+
+
+@st.composite
+def point_window_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    w = draw(windows(nonfinite))
+    return {"point": draw(near_window(w, nonfinite)), "window": w}
+
+
+@st.composite
+def lb_rule_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    p = draw(st.one_of(st.sampled_from([0.0, -0.0, 1.0, -1.0, 2.0, -2.0, 5e-324, -5e-324]), doubles(nonfinite)))
+    if isinstance(p, float) and p != 0 and math.isfinite(p) and draw(st.booleans()):
+        q = p * draw(st.sampled_from([0.0, -0.0, 0.5, 1.0, -0.5, 2.0, -1.0]))  # t = 0, 1/2, 1, ...
+    else:
+        q = draw(doubles(nonfinite))
+    return {"p": p, "q": q}
+
+
+@st.composite
+def viewport_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    a = draw(point_window_args(nonfinite))
+    a["viewport"] = draw(windows(nonfinite))
+    return a
+
+
+# --- generic, from the catalogue -----------------------------------------------------
+
+def from_type(node: dict[str, Any], nonfinite: bool = False) -> st.SearchStrategy[Any]:
+    """A strategy for any catalogue argument type (used where no op-specific one exists)."""
+    t = node.get("type")
+    if "enum" in node:
+        return st.sampled_from(list(node["enum"]))
+    if t == "number":
+        return doubles(nonfinite)
+    if t == "int":
+        return int32s()
+    if t == "bool":
+        return st.booleans()
+    if t == "point":
+        return st.lists(doubles(nonfinite), min_size=2, max_size=2)
+    if t == "vec3":
+        return st.lists(doubles(nonfinite, magnitude=1e3), min_size=3, max_size=3)
+    if t == "window":
+        return windows(nonfinite)
+    if t == "object":
+        return st.fixed_dictionaries({k: from_type(v, nonfinite) for k, v in node.get("fields", {}).items()})
+    if t == "array":
+        return st.lists(from_type(node.get("items", {}), nonfinite), max_size=8)
+    return st.none()
+
+
+OP_STRATEGIES: dict[str, Callable[[bool], st.SearchStrategy[dict[str, Any]]]] = {
+    "clip.outcode": point_window_args,
+    "clip.cs_classify": segment_args,
+    "clip.cohen_sutherland": segment_args,
+    "clip.lb_pq": segment_args,
+    "clip.lb_rule": lb_rule_args,
+    "clip.liang_barsky": segment_args,
+    "clip.window_to_viewport": viewport_args,
+}
+
+
+def register(op: str, strategy: Callable[[bool], st.SearchStrategy[dict[str, Any]]]) -> None:
+    """Let an area module (or a grader) supply the edge-biased strategy of an op."""
+    OP_STRATEGIES[op] = strategy
+
+
+def _encode(v: Any) -> Any:
+    if isinstance(v, float) and not math.isfinite(v):
+        return "NaN" if v != v else ("Infinity" if v > 0 else "-Infinity")
+    if isinstance(v, list):
+        return [_encode(x) for x in v]
+    if isinstance(v, dict):
+        return {k: _encode(x) for k, x in v.items()}
+    return v
+
+
+def _has_nonfinite(v: Any) -> bool:
+    if isinstance(v, str):
+        return v in NONFINITE
+    if isinstance(v, list):
+        return any(_has_nonfinite(x) for x in v)
+    if isinstance(v, dict):
+        return any(_has_nonfinite(x) for x in v.values())
+    return False
+
+
+def args_for(op: str, nonfinite: bool = False) -> st.SearchStrategy[dict[str, Any]]:
+    """The op's args; arithmetic inside a strategy that overflows becomes the JSON strings, which the
+    finite profile then filters out."""
+    if op in OP_STRATEGIES:
+        s = OP_STRATEGIES[op](nonfinite)
+    else:
+        spec = catalogue().ops[op]
+        s = st.fixed_dictionaries({k: from_type(v, nonfinite) for k, v in spec.args.items()})
+    s = s.map(_encode)
+    return s if nonfinite else s.filter(lambda a: not _has_nonfinite(a))
