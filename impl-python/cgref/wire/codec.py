@@ -28,9 +28,15 @@ def as_number(v: Any, what: str) -> float:
     raise invalid(f"{what} must be a number")
 
 
+INT64_MIN, INT64_MAX = -(2**63), 2**63 - 1
+
+
 def as_int(v: Any, what: str) -> int:
+    """A JSON integer token within int64 (spec/numerics.md); the op checks any narrower range."""
     if isinstance(v, bool) or not isinstance(v, int):
         raise invalid(f"{what} must be an integer")
+    if not INT64_MIN <= v <= INT64_MAX:
+        raise invalid(f"{what} is outside the range of a 64-bit integer")
     return v
 
 
@@ -52,6 +58,24 @@ def as_window(v: Any, what: str) -> Window:
     return Window(*(as_number(arg(v, k), f"{what}.{k}") for k in ("xmin", "ymin", "xmax", "ymax")))
 
 
+def as_image(v: Any, what: str):
+    """An image object {width, height, channels, maxval, pixels} (spec/numerics.md).
+
+    Only the JSON shape is checked here (five keys, integers, a list of integers); the
+    value rules (channels 1 or 3, maxval range, pixel count, samples <= maxval) belong
+    to the op's own validation, e.g. cgref.texture.check_image."""
+    from ..texture import Image
+    if not isinstance(v, dict):
+        raise invalid(f"{what} must be an image object")
+    fields = []
+    for k in ("width", "height", "channels", "maxval"):
+        fields.append(as_int(arg(v, k), f"{what}.{k}"))
+    pixels = arg(v, "pixels")
+    if not isinstance(pixels, list):
+        raise invalid(f"{what}.pixels must be an array of integers")
+    return Image(*fields, tuple(as_int(s, f"{what}.pixels[]") for s in pixels))
+
+
 def number(args: dict[str, Any], name: str) -> float:
     return as_number(arg(args, name), name)
 
@@ -70,6 +94,10 @@ def vec3(args: dict[str, Any], name: str) -> tuple[float, float, float]:
 
 def window(args: dict[str, Any], name: str) -> Window:
     return as_window(arg(args, name), name)
+
+
+def image(args: dict[str, Any], name: str):
+    return as_image(arg(args, name), name)
 
 
 def enum(args: dict[str, Any], name: str, allowed: tuple[str, ...]) -> str:
