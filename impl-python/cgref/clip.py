@@ -204,9 +204,12 @@ class LiangBarskyResult:
 
 def lb_endpoint(original: Point2, p0: Point2, d: Point2, boundary: Optional[str], t: float,
                 w: Window) -> Point2:
-    """The clipped endpoint: the boundary coordinate exact, the other clamped into the window."""
+    """The clipped endpoint: the boundary coordinate exact, the other clamped into the window.
+
+    An unclipped endpoint is clamped too: inside it comes back bit for bit, outside (t rounded
+    to exactly 0 or 1) it lands on the border where the exact endpoint is."""
     if boundary is None:
-        return original
+        return (clamp(original[0], w.xmin, w.xmax), clamp(original[1], w.ymin, w.ymax))
     x0, y0 = p0
     dx, dy = d
     if boundary == "left":

@@ -133,3 +133,14 @@ def test_window_to_viewport():
     with pytest.raises(CgError) as e:
         window_to_viewport((0.0, 0.0), Window(1.0, 0.0, 1.0, 1.0), W)
     assert code(e) == "degenerate"
+
+
+def test_liang_barsky_clamps_an_endpoint_that_rounding_left_outside():
+    # right boundary: p = fl(15 + 1e17) = 1e17, q = fl(10 + 1e17) = 1e17, t = 1: "no change",
+    # but p1 = (15, 5) is outside; the clamp gives (10, 5), the exact endpoint
+    r = liang_barsky((-1e17, 5.0), (15.0, 5.0), W)
+    assert r.accepted and r.t1 == 1.0 and r.t1_boundary is None and r.p1 == (10.0, 5.0)
+    # left boundary: t = fl(-5e-324 / 20) = -0.0, so t1 = -0.0 (a knife-edge accept); both clamp to (0, 5)
+    r = liang_barsky((-5e-324, 5.0), (-20.0, 5.0), W)
+    assert r.accepted and r.t1_boundary == "left" and math.copysign(1, r.t1) == -1
+    assert r.p0 == (0.0, 5.0) and r.p1 == (0.0, 5.0)

@@ -1,0 +1,69 @@
+// JSON <-> library types for protocol v1 (spec/numerics.md#numbers-in-json), and the
+// op table: op name -> function of the call's `args` object returning the JSON result.
+// Each area registers its ops in its own wire_<area>.cpp.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <initializer_list>
+#include <map>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cgref/clip.h"
+
+namespace cgref::wire {
+
+using json = nlohmann::json;
+using OpFn = std::function<json(const json &args)>;
+using OpTable = std::map<std::string, OpFn>;
+
+// --- Decoding. Every wrong shape is CgError invalid_argument (spec/numerics.md). ---
+
+// args[name]; a missing argument, or args not an object, is invalid_argument.
+const json &arg(const json &args, const std::string &name);
+
+// A JSON number (an integer token is converted to the nearest double) or one of the
+// strings "NaN", "Infinity", "-Infinity". Booleans and other strings are mistyped.
+double as_number(const json &v, const std::string &what);
+// A JSON integer token (no fraction, no exponent) in the range of int64.
+int64_t as_int(const json &v, const std::string &what);
+// Exactly two (three) numbers.
+Point2 as_point(const json &v, const std::string &what);
+std::array<double, 3> as_vec3(const json &v, const std::string &what);
+// An object with xmin, ymin, xmax, ymax; other keys are ignored.
+Window as_window(const json &v, const std::string &what);
+// One of the allowed strings.
+std::string as_enum(const json &v, std::initializer_list<const char *> allowed,
+                    const std::string &what);
+
+// The same, for the argument `name` of a call.
+double number(const json &args, const std::string &name);
+int64_t integer(const json &args, const std::string &name);
+Point2 point(const json &args, const std::string &name);
+std::array<double, 3> vec3(const json &args, const std::string &name);
+Window window(const json &args, const std::string &name);
+std::string enumeration(const json &args, const std::string &name,
+                        std::initializer_list<const char *> allowed);
+
+// --- Encoding. Doubles are JSON numbers (nlohmann writes the shortest round-trip
+// form and -0.0 as `-0.0`); a non-finite value becomes its string. ---
+
+json encode(double v);
+json encode(const Point2 &p);
+template <typename T>
+json encode(const std::optional<T> &v) {
+    return v ? encode(*v) : json(nullptr);
+}
+
+// --- The op table. ---
+
+void register_clip_ops(OpTable &ops);
+
+// Every area's ops; built once.
+const OpTable &op_table();
+
+}  // namespace cgref::wire
