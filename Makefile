@@ -37,7 +37,7 @@ apt-deps:
 $(STAMP): requirements.txt runner/pyproject.toml impl-python/pyproject.toml
 	python3 -m venv $(VENV)
 	$(VENV)/bin/pip install -q --disable-pip-version-check -r requirements.txt
-	$(VENV)/bin/pip install -q --disable-pip-version-check --no-deps --no-build-isolation -e runner -e impl-python
+	$(VENV)/bin/pip install -q --disable-pip-version-check --no-deps -e runner -e impl-python
 	touch $@
 
 venv: $(STAMP)

@@ -1,0 +1,29 @@
+//! JSON <-> library types for protocol v1 (spec/numerics.md#numbers-in-json).
+//!
+//! [`op_table`] maps each op name to a function of the call's `args` object that returns
+//! the JSON result. Each area registers its ops from its own module.
+
+pub mod clip;
+pub mod codec;
+
+use cgref::Result;
+use serde_json::Value;
+use std::collections::BTreeMap;
+
+/// One op: the call's `args` in, the JSON result (or a spec error) out.
+pub type OpFn = fn(&Value) -> Result<Value>;
+
+/// Op name -> op, in name order (the order of the hello reply's `ops`).
+pub type OpTable = BTreeMap<&'static str, OpFn>;
+
+/// Every op this implementation answers.
+pub fn op_table() -> OpTable {
+    let mut table = OpTable::new();
+    clip::register(&mut table);
+    table
+}
+
+/// Run `op` on `args`: `None` for an op not in the table.
+pub fn call(table: &OpTable, op: &str, args: &Value) -> Option<Result<Value>> {
+    table.get(op).map(|f| f(args))
+}
