@@ -80,7 +80,10 @@ def test_non_protocol_stdout_and_stderr_are_kept_with_the_case(fake_cmd, case_fi
     assert any("debug: computing the answer" in d for d in by_id["t/garbage"].diagnostics)
     assert any("{not json" in d for d in by_id["t/garbage"].diagnostics)
     assert by_id["t/stderr"].outcome == "pass"
-    assert any(d.startswith("[stderr] warning: about to answer") for d in by_id["t/stderr"].diagnostics)
+    # stderr is a separate pipe: the line is kept, with its case or (written right after the
+    # previous reply) with the case before it
+    kept = by_id["t/stderr"].diagnostics + by_id["t/garbage"].diagnostics
+    assert sum(d.startswith("[stderr] warning: about to answer") for d in kept) == 1
 
 
 def test_output_before_hello_is_kept(fake_cmd, case_file):

@@ -64,7 +64,6 @@ def main():
                 sys.stdout.write(chunk)
         if behave == "stderr":
             print("warning: about to answer", file=sys.stderr, flush=True)
-            time.sleep(0.2)  # stderr and stdout are separate pipes: let the runner see stderr first
         if behave == "out_of_order":
             send({"type": "result", "id": cid + 1000, "value": a.get("reply")})
             continue
