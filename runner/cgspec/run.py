@@ -132,12 +132,18 @@ class _Runner:
                 self.start_diag.extend(diag)
             self.proc = None
 
-    def bye(self) -> None:
+    def bye(self, last: Optional[CaseResult] = None) -> None:
+        """End the session; stderr that arrives after the last reply is kept with the last case."""
         if self.proc is None:
             return
         self.proc.send({"type": "bye"})
         self.proc.close_stdin()
-        self.proc.wait_exit(self.s.timeout)
+        if self.proc.wait_exit(self.s.timeout) is not None:
+            self.proc.join_stderr(1.0)
+        if last is not None:
+            diag = Diagnostics()
+            self.proc.drain_stderr(diag)
+            last.diagnostics.extend(diag.render())
         self.proc.kill()
         self.proc = None
 
@@ -206,7 +212,7 @@ class _Runner:
                 k: v for k, v in reply.items() if k in ("type", "code", "message", "detail")}
             finish(head, CaseResult(self.impl.label, cases[head], outcome, got=got, diffs=diffs,
                                     note=note, diagnostics=diag.render(), seconds=elapsed))
-        self.bye()
+        self.bye(results.get(len(cases) - 1))
         return [results[i] for i in range(len(cases)) if i in results]
 
 

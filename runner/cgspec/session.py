@@ -232,6 +232,10 @@ class Process:
                 return f"killed by signal {-code}"
         return f"exited with status {code}"
 
+    def join_stderr(self, timeout: float) -> None:
+        """Wait (briefly) until stderr is read to its end, after the process has exited."""
+        self._threads[1].join(timeout)
+
     def wait_exit(self, timeout: float) -> Optional[int]:
         try:
             return self.proc.wait(timeout=timeout)
@@ -292,6 +296,7 @@ def await_reply(proc: Process, cid: int, deadline: float,
             kind, line, cut = ev
             if kind == Event.EOF:
                 proc.wait_exit(1.0)
+                proc.join_stderr(1.0)   # a crash's traceback belongs to this case
                 return None, ("crash", f"the process {proc.exit_description()} while a reply was awaited")
             msg = None if cut else parse_protocol(line)
             if msg is None:

@@ -66,6 +66,13 @@ def test_crash_is_reported_against_its_case_and_the_run_goes_on(fake_cmd, case_f
     assert res.starts == 3
 
 
+def test_a_crash_keeps_its_traceback(fake_cmd, case_file):
+    res = run(fake_cmd, case_file, [("t/a", {"reply": OK}, OK), ("t/tb", {"behave": "traceback"}, OK)])
+    tb = res.results[1]
+    assert tb.outcome == "crash" and "status 1" in tb.note
+    assert "[stderr] ZeroDivisionError: division by zero" in tb.diagnostics
+
+
 def test_hang_times_out_and_the_next_case_runs(fake_cmd, case_file):
     res = run(fake_cmd, case_file, [("t/hang", {"behave": "hang"}, OK), ("t/after", {"reply": OK}, OK)],
               settings=Settings(timeout=0.5, start_timeout=5.0))

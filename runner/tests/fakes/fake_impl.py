@@ -46,6 +46,10 @@ def main():
         if behave == "crash":
             sys.stdout.flush()
             os._exit(3)
+        if behave == "traceback":
+            sys.stderr.write("Traceback (most recent call last):\nZeroDivisionError: division by zero\n")
+            sys.stderr.flush()
+            os._exit(1)
         if behave == "segv":
             os.kill(os.getpid(), 11)
         if behave == "hang":
