@@ -146,8 +146,9 @@ class Process:
         self.proc = subprocess.Popen(
             command, shell=shell, cwd=cwd, env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
             stderr=subprocess.PIPE, start_new_session=True, bufsize=0, preexec_fn=preexec_fn)
-        self.events: "queue.Queue[tuple[str, str, bool]]" = queue.Queue(maxsize=STDOUT_QUEUE)
-        self.stderr: deque[tuple[str, bool]] = deque(maxlen=STDERR_KEEP)
+        # (kind, text, cut, when read): the read time orders stdout against stderr
+        self.events: "queue.Queue[tuple[str, str, bool, float]]" = queue.Queue(maxsize=STDOUT_QUEUE)
+        self.stderr: deque[tuple[str, bool, float]] = deque(maxlen=STDERR_KEEP)
         self.stderr_lock = threading.Lock()
         self.stderr_dropped = 0
         self._outbox: "queue.Queue[Optional[bytes]]" = queue.Queue()
@@ -163,11 +164,11 @@ class Process:
     # --- threads -----------------------------------------------------------------
     def _pump_stdout(self) -> None:
         def sink(raw: bytes, cut: bool) -> None:
-            self._put((Event.LINE, raw.decode("utf-8", errors="replace"), cut))
+            self._put((Event.LINE, raw.decode("utf-8", errors="replace"), cut, time.monotonic()))
         _read_lines(self.proc.stdout, sink, MAX_MESSAGE)
-        self._put((Event.EOF, "", False))
+        self._put((Event.EOF, "", False, time.monotonic()))
 
-    def _put(self, ev: tuple[str, str, bool]) -> None:
+    def _put(self, ev: tuple[str, str, bool, float]) -> None:
         while self._alive:
             try:
                 self.events.put(ev, timeout=0.1)
@@ -181,7 +182,7 @@ class Process:
             with self.stderr_lock:
                 if len(self.stderr) == self.stderr.maxlen:
                     self.stderr_dropped += 1
-                self.stderr.append((text, cut or len(raw) > MAX_DIAG_LINE))
+                self.stderr.append((text, cut or len(raw) > MAX_DIAG_LINE, time.monotonic()))
         _read_lines(self.proc.stderr, sink, MAX_DIAG_LINE + 1)
 
     def _pump_stdin(self) -> None:
@@ -206,18 +207,21 @@ class Process:
     def close_stdin(self) -> None:
         self._outbox.put(None)
 
-    def next_event(self, timeout: float) -> Optional[tuple[str, str, bool]]:
+    def next_event(self, timeout: float) -> Optional[tuple[str, str, bool, float]]:
         try:
             return self.events.get(timeout=max(timeout, 0.0))
         except queue.Empty:
             return None
 
-    def drain_stderr(self, diag: Diagnostics) -> None:
+    def drain_stderr(self, diag: Diagnostics, until: float = float("inf")) -> None:
+        """Move the stderr lines read before `until` (a monotonic time) into diag."""
         with self.stderr_lock:
-            lines = list(self.stderr)
+            lines = [e for e in self.stderr if e[2] <= until]
+            later = [e for e in self.stderr if e[2] > until]
             self.stderr.clear()
+            self.stderr.extend(later)
             dropped, self.stderr_dropped = self.stderr_dropped, 0
-        for text, cut in lines:
+        for text, cut, _ in lines:
             diag.add("stderr", text, cut)
         diag.dropped += dropped
 
@@ -272,7 +276,7 @@ def greet(proc: Process, timeout: float, diag: Diagnostics) -> tuple[Optional[di
         ev = proc.next_event(deadline - time.monotonic())
         if ev is None:
             return None, ("timeout", f"no hello reply within {timeout:g} s")
-        kind, line, cut = ev
+        kind, line, cut, _ = ev
         if kind == Event.EOF:
             proc.wait_exit(1.0)
             return None, ("crash", f"no hello reply: the process {proc.exit_description()}")
@@ -287,13 +291,16 @@ def greet(proc: Process, timeout: float, diag: Diagnostics) -> tuple[Optional[di
 
 def await_reply(proc: Process, cid: int, deadline: float,
                 diag: Diagnostics) -> tuple[Optional[dict[str, Any]], Optional[Failure]]:
-    """Wait for the reply to call `cid`, keeping other output in diag; (reply, None) or (None, failure)."""
+    """Wait for the reply to call `cid`, keeping other output in diag; (reply, None) or (None, failure).
+
+    stderr read before the reply was read is this case's; later lines wait for the next case."""
+    until = float("inf")
     try:
         while True:
             ev = proc.next_event(deadline - time.monotonic())
             if ev is None:
                 return None, ("timeout", "no reply within the per-call timeout")
-            kind, line, cut = ev
+            kind, line, cut, when = ev
             if kind == Event.EOF:
                 proc.wait_exit(1.0)
                 proc.join_stderr(1.0)   # a crash's traceback belongs to this case
@@ -310,6 +317,7 @@ def await_reply(proc: Process, cid: int, deadline: float,
             if msg["id"] != cid:
                 return None, ("protocol-error", f"reply with id {msg['id']} while id {cid} was awaited "
                                                 "(replies must come in request order)")
+            until = when
             return msg, None
     finally:
-        proc.drain_stderr(diag)
+        proc.drain_stderr(diag, until)

@@ -47,6 +47,7 @@ def main():
             sys.stdout.flush()
             os._exit(3)
         if behave == "traceback":
+            time.sleep(0.05)  # some work before failing, as a real program does
             sys.stderr.write("Traceback (most recent call last):\nZeroDivisionError: division by zero\n")
             sys.stderr.flush()
             os._exit(1)
