@@ -9,6 +9,7 @@
 
 pub mod clip;
 pub mod errors;
+pub mod image;
 pub mod numerics;
 
 pub use errors::{CgError, ErrorCode, Result};
