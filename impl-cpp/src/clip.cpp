@@ -54,10 +54,10 @@ void validate_window(const Window &w, const char *name) {
 
 // spec/clip.md#clip-domain
 void clip_domain(const Point2 &p0, const Point2 &p1, const Window &w) {
-    // These are the Liang-Barsky p and q values; every later intermediate of either
-    // algorithm is bounded by one of them, so checking them suffices.
+    // The Liang-Barsky p and q values, and q for the reversed segment too, so the domain
+    // does not depend on direction; every later intermediate is bounded by one of them.
     for (double v : {p1.x - p0.x, p1.y - p0.y, p0.x - w.xmin, w.xmax - p0.x, p0.y - w.ymin,
-                     w.ymax - p0.y})
+                     w.ymax - p0.y, p1.x - w.xmin, w.xmax - p1.x, p1.y - w.ymin, w.ymax - p1.y})
         if (std::isinf(v)) throw out_of_range("a coordinate difference overflows binary64");
 }
 

@@ -38,10 +38,11 @@ def validate_window(w: Window, name: str = "window") -> None:
 
 
 def clip_domain(p0: Point2, p1: Point2, w: Window) -> None:
-    """The six Liang-Barsky differences must be finite (spec/clip.md#clip-domain)."""
+    """The Liang-Barsky differences, from both ends, must be finite (spec/clip.md#clip-domain)."""
     x0, y0 = p0
     x1, y1 = p1
-    for v in (x1 - x0, y1 - y0, x0 - w.xmin, w.xmax - x0, y0 - w.ymin, w.ymax - y0):
+    for v in (x1 - x0, y1 - y0, x0 - w.xmin, w.xmax - x0, y0 - w.ymin, w.ymax - y0,
+              x1 - w.xmin, w.xmax - x1, y1 - w.ymin, w.ymax - y1):
         if math.isinf(v):
             raise out_of_range("a coordinate difference overflows binary64")
 

@@ -87,6 +87,13 @@ class Client:
                           note=reply.get("message", ""), diagnostics=diag.render())
         return Answer("unsupported", diagnostics=diag.render())
 
+    def value(self, op: str, args: dict[str, Any]) -> Any:
+        """The result value, or None for an error reply; any other answer is an AssertionError
+        (for properties: a crash or a hang is never an acceptable answer)."""
+        a = self.call(op, args)
+        assert a.kind in ("result", "error"), f"{self.impl.label} {op}: {a.kind} {a.note}"
+        return a.value if a.kind == "result" else None
+
     def close(self) -> None:
         if self.proc is not None:
             self.proc.send({"type": "bye"})

@@ -162,8 +162,19 @@ fn validate_segment(p0: Point2, p1: Point2, w: Window) -> Result<()> {
 /// The six Liang–Barsky differences must be finite, else `out_of_range`
 /// (spec/clip.md#clip-domain). Within this domain no later intermediate overflows.
 pub fn clip_domain(p0: Point2, p1: Point2, w: Window) -> Result<()> {
-    let diffs =
-        [p1.x - p0.x, p1.y - p0.y, p0.x - w.xmin, w.xmax - p0.x, p0.y - w.ymin, w.ymax - p0.y];
+    // Both endpoints' distances to the edges, so the domain does not depend on direction.
+    let diffs = [
+        p1.x - p0.x,
+        p1.y - p0.y,
+        p0.x - w.xmin,
+        w.xmax - p0.x,
+        p0.y - w.ymin,
+        w.ymax - p0.y,
+        p1.x - w.xmin,
+        w.xmax - p1.x,
+        p1.y - w.ymin,
+        w.ymax - p1.y,
+    ];
     if diffs.iter().any(|v| v.is_infinite()) {
         return Err(CgError::out_of_range("a coordinate difference overflows binary64"));
     }

@@ -260,7 +260,8 @@ def outcode_f(p: tuple[float, float], w: Win) -> int:
 def clip_domain(p0, p1, w: Win) -> None:
     (x0, y0), (x1, y1) = p0, p1
     for v in (fsub(x1, x0), fsub(y1, y0), fsub(x0, w.xmin), fsub(w.xmax, x0),
-              fsub(y0, w.ymin), fsub(w.ymax, y0)):
+              fsub(y0, w.ymin), fsub(w.ymax, y0), fsub(x1, w.xmin), fsub(w.xmax, x1),
+              fsub(y1, w.ymin), fsub(w.ymax, y1)):
         if math.isinf(v):
             raise SpecError("out_of_range", "a clip-domain difference overflows")
 

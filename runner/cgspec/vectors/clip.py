@@ -336,8 +336,9 @@ def clipping_oracle_cases(prefix: str, op: str) -> list[dict[str, Any]]:
             if kind == "error":
                 case.update(description=f"Oracle case, {family} family: a clip-domain difference overflows.",
                             flags=[FAMILY_FLAG[family], "overflow"], provenance="oracle", oracle=ORACLE_NAME,
-                            derivation=f"Drawn by {where}. clip_domain: one of x1 - x0, y1 - y0, x0 - xmin, "
-                                       f"xmax - x0, y0 - ymin, ymax - y0 rounds to infinity.",
+                            derivation=f"Drawn by {where}. clip_domain: one of x1 - x0, y1 - y0 and the "
+                                       f"endpoints' distances to the edges (x0 - xmin, ..., ymax - y1) "
+                                       f"rounds to infinity.",
                             args=args, expect_error=val)
                 out.append(case)
                 continue

@@ -552,7 +552,20 @@ def segment_errors(prefix: str) -> list[dict[str, Any]]:
             for slug, desc, flags, args in SEGMENT_ERRORS]
 
 
-COHEN_SUTHERLAND += segment_errors("cs")
+def reversed_domain(prefix: str) -> dict[str, Any]:
+    """The clip domain checks both endpoints' distances to the edges (spec/clip.md#clip-domain)."""
+    return hand(f"{prefix}/domain-from-the-far-end",
+                "(0,0)-(0,-1e308) in [0,0]x[0,1e308]: every difference measured from p0 is finite "
+                "(dy = -1e308, ymax - y0 = 1e308), but ymax - y1 = 1e308 + 1e308 = 2e308 overflows; the domain "
+                "checks both ends so that the reversed segment is answered the same way: out_of_range.",
+                ["overflow"], seg([0.0, 0.0], [0.0, -1e308], {"xmin": 0.0, "ymin": 0.0, "xmax": 0.0, "ymax": 1e308}),
+                error="out_of_range",
+                derivation="x1 - x0 = 0, y1 - y0 = -1e308, x0 - xmin = 0, xmax - x0 = 0, y0 - ymin = 0, "
+                "ymax - y0 = 1e308, x1 - xmin = 0, xmax - x1 = 0, y1 - ymin = -1e308, ymax - y1 = 2e308 > "
+                "1.7976931348623157e308: infinite.")
+
+
+COHEN_SUTHERLAND += segment_errors("cs") + [reversed_domain("cs")]
 
 
 # =======================================================================================
@@ -811,7 +824,7 @@ LIANG_BARSKY = [
     _lb("integer-tokens", "Integer JSON tokens (2,3)-(8,5) in {1,2,9,6}: read as doubles.", ["integer-token", "inside"],
         [2, 3], [8, 5], {"xmin": 1, "ymin": 2, "xmax": 9, "ymax": 6},
         lb(0.0, 1.0, None, None, [2.0, 3.0], [8.0, 5.0])),
-] + segment_errors("lb")
+] + segment_errors("lb") + [reversed_domain("lb")]
 
 
 # =======================================================================================
@@ -935,7 +948,7 @@ LB_PQ = [
     _pq("huge-near-max-no-overflow", "(max,0)-(max,1) in [0,max]x[0,1]: q_left = max - 0 = max, q_right = 0.0: "
         "finite, no error.", ["huge", "vertical"], [1.7976931348623157e308, 0.0], [1.7976931348623157e308, 1.0], MAXW,
         [[-0.0, 1.7976931348623157e308], [0.0, 0.0], [-1.0, 0.0], [1.0, 1.0]]),
-] + segment_errors("lb-pq")
+] + segment_errors("lb-pq") + [reversed_domain("lb-pq")]
 
 
 # =======================================================================================
