@@ -17,12 +17,13 @@ SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 IMPLS      := --impl python --impl cpp --impl rust
 
 .PHONY: help setup apt-deps venv build build-cpp build-rust test test-python test-cpp test-rust \
-        test-runner validate conformance vectors vectors-check clean
+        test-runner test-properties validate conformance vectors vectors-check fuzz fuzz-ci clean
 
 help:
 	@echo "make test         every language's tests, vector validation, runner tests, conformance"
 	@echo "make conformance  build the three implementations and print the op x implementation matrix"
 	@echo "make vectors      regenerate the oracle-generated vector files"
+	@echo "make fuzz         long differential fuzzing and property runs (not part of make test)"
 	@echo "make clean        remove build output (keeps the venv)"
 
 # --- setup ----------------------------------------------------------------------------
@@ -57,7 +58,7 @@ build-rust: apt-deps
 	$(CARGO) build --release --quiet --manifest-path $(RUST_MANIFEST)
 
 # --- tests ----------------------------------------------------------------------------
-test: test-python test-cpp test-rust validate vectors-check test-runner conformance
+test: test-python test-cpp test-rust validate vectors-check test-runner conformance test-properties fuzz-ci
 
 test-python: venv
 	$(PY) -m pytest -q impl-python/tests
@@ -72,7 +73,20 @@ validate: venv
 	$(CGSPEC) validate
 
 test-runner: venv
-	$(PY) -m pytest -q runner/tests
+	$(PY) -m pytest -q runner/tests --ignore=runner/tests/properties
+
+# Invariants, through the protocol, against the three references (bounded, deterministic profile).
+test-properties: venv build
+	CGSPEC_PROFILE=ci $(PY) -m pytest -q runner/tests/properties
+
+# Differential fuzzing across the three references: a short run for CI, a long one by hand.
+fuzz-ci: venv build
+	$(CGSPEC) fuzz $(IMPLS) --profile ci
+
+# The long profile: properties and differential fuzzing, for FUZZ_MINUTES-ish (see the closing notes).
+fuzz: venv build
+	CGSPEC_PROFILE=long $(PY) -m pytest -q runner/tests/properties
+	$(CGSPEC) fuzz $(IMPLS) --profile long
 
 conformance: venv build
 	$(CGSPEC) run $(IMPLS) --quiet --max-failures 10

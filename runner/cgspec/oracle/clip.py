@@ -642,6 +642,15 @@ def _pipeline_check(op: str, res: dict, p0, p1, w: Win, exact: ExactClip,
     return PipelineCheck(op, accepted, knife, in_window, err, line_err, near, acceptable)
 
 
+def near_outcome_flip(p0, p1, w: Win) -> bool:
+    """Whether the exact accept/reject flips when the window's edges move by a few ulp(S):
+    the inputs where one rounding may decide, whichever pipeline or direction is used."""
+    p0 = (float(p0[0]), float(p0[1]))
+    p1 = (float(p1[0]), float(p1[1]))
+    exact = exact_clip(p0, p1, w)
+    return _outcome_flips(p0, p1, w, exact, KNIFE_SLACK_ULPS * _ulp(scale_of(p0, p1, w)))
+
+
 def check_segment(p0, p1, w: Win) -> SegmentCheck:
     """Run both clipping pipelines on finite inputs and compare them with the exact
     geometry. Raises SpecError("out_of_range") outside the clip domain."""
