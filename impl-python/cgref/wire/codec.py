@@ -21,8 +21,13 @@ def arg(args: dict[str, Any], name: str) -> Any:
 def as_number(v: Any, what: str) -> float:
     if isinstance(v, bool):
         raise invalid(f"{what} must be a number, not a boolean")
-    if isinstance(v, (int, float)):
-        return float(v)
+    if isinstance(v, float):
+        return v
+    if isinstance(v, int):
+        try:
+            return float(v)
+        except OverflowError:   # an integer token beyond binary64: read as infinity, like strtod
+            return math.inf if v > 0 else -math.inf
     if isinstance(v, str) and v in NONFINITE:
         return NONFINITE[v]
     raise invalid(f"{what} must be a number")
