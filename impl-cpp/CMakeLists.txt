@@ -25,13 +25,18 @@ find_package(GTest REQUIRED)
 # The pure algorithms: no I/O, no JSON.
 add_library(cgref STATIC
   src/numerics.cpp
-  src/clip.cpp)
+  src/clip.cpp
+  src/texture.cpp
+  src/uv.cpp
+  src/bump.cpp)
 target_include_directories(cgref PUBLIC include)
 
 # JSON <-> library types, the op table and the protocol loop.
 add_library(cgref_wire STATIC
   driver/wire.cpp
   driver/wire_clip.cpp
+  driver/wire_texture.cpp
+  driver/wire_bump.cpp
   driver/serve.cpp)
 target_include_directories(cgref_wire PUBLIC driver)
 target_link_libraries(cgref_wire PUBLIC cgref nlohmann_json::nlohmann_json)
@@ -48,6 +53,8 @@ add_executable(cgref-tests
   tests/test_compare.cpp
   tests/test_numerics.cpp
   tests/test_clip.cpp
+  tests/test_texture.cpp
+  tests/test_bump.cpp
   tests/test_wire.cpp
   tests/test_vectors.cpp)
 target_link_libraries(cgref-tests PRIVATE cgref_wire GTest::gtest GTest::gtest_main)

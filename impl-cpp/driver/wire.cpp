@@ -83,6 +83,21 @@ std::string as_enum(const json &v, std::initializer_list<const char *> allowed,
     throw invalid(what + " must be one of " + list);
 }
 
+Image as_image(const json &v, const std::string &what) {
+    if (!v.is_object()) throw invalid(what + " must be an image object");
+    Image img;
+    // Decoded in the spec's order so the first bad field is the one reported.
+    img.width = as_int(arg(v, "width"), what + ".width");
+    img.height = as_int(arg(v, "height"), what + ".height");
+    img.channels = as_int(arg(v, "channels"), what + ".channels");
+    img.maxval = as_int(arg(v, "maxval"), what + ".maxval");
+    const json &pixels = arg(v, "pixels");
+    if (!pixels.is_array()) throw invalid(what + ".pixels must be an array of integers");
+    img.pixels.reserve(pixels.size());
+    for (const json &s : pixels) img.pixels.push_back(as_int(s, what + ".pixels[]"));
+    return img;
+}
+
 double number(const json &args, const std::string &name) {
     return as_number(arg(args, name), name);
 }
@@ -102,6 +117,7 @@ std::string enumeration(const json &args, const std::string &name,
                         std::initializer_list<const char *> allowed) {
     return as_enum(arg(args, name), allowed, name);
 }
+Image image(const json &args, const std::string &name) { return as_image(arg(args, name), name); }
 
 json encode(double v) {
     if (std::isnan(v)) return "NaN";
@@ -115,7 +131,9 @@ const OpTable &op_table() {
     static const OpTable table = [] {
         OpTable ops;
         register_clip_ops(ops);
-        // Later areas: register_bump_ops(ops); register_texture_ops(ops); ...
+        register_texture_ops(ops);
+        register_bump_ops(ops);
+        // Later areas: ...
         return ops;
     }();
     return table;

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cgref/clip.h"
+#include "cgref/image.h"
 
 namespace cgref::wire {
 
@@ -39,6 +40,10 @@ Window as_window(const json &v, const std::string &what);
 // One of the allowed strings.
 std::string as_enum(const json &v, std::initializer_list<const char *> allowed,
                     const std::string &what);
+// An object with width, height, channels, maxval (int64 integer tokens) and pixels
+// (an array of them); other keys are ignored. Only the JSON shape is checked here: the
+// value rules belong to the op (spec/texture.md#sample, cgref::check_image).
+Image as_image(const json &v, const std::string &what);
 
 // The same, for the argument `name` of a call.
 double number(const json &args, const std::string &name);
@@ -48,6 +53,7 @@ std::array<double, 3> vec3(const json &args, const std::string &name);
 Window window(const json &args, const std::string &name);
 std::string enumeration(const json &args, const std::string &name,
                         std::initializer_list<const char *> allowed);
+Image image(const json &args, const std::string &name);
 
 // --- Encoding. Doubles are JSON numbers (nlohmann writes the shortest round-trip
 // form and -0.0 as `-0.0`); a non-finite value becomes its string. ---
@@ -62,6 +68,8 @@ json encode(const std::optional<T> &v) {
 // --- The op table. ---
 
 void register_clip_ops(OpTable &ops);
+void register_texture_ops(OpTable &ops);  // texture.* and uv.*
+void register_bump_ops(OpTable &ops);
 
 // Every area's ops; built once.
 const OpTable &op_table();

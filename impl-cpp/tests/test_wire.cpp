@@ -95,8 +95,10 @@ TEST(Wire, EncodingRoundTrips) {
 }
 
 TEST(Wire, OpTableHasTheSevenClipOps) {
+    // Only the clip.* entries: every other area adds its own (and tests them itself).
     std::vector<std::string> names;
-    for (const auto &e : op_table()) names.push_back(e.first);
+    for (const auto &e : op_table())
+        if (e.first.rfind("clip.", 0) == 0) names.push_back(e.first);
     EXPECT_EQ(names, (std::vector<std::string>{"clip.cohen_sutherland", "clip.cs_classify",
                                                "clip.lb_pq", "clip.lb_rule", "clip.liang_barsky",
                                                "clip.outcode", "clip.window_to_viewport"}));
@@ -156,8 +158,9 @@ TEST(Protocol, Session) {
     EXPECT_EQ(r[0]["name"], "cgref-cpp");
     EXPECT_EQ(r[0]["language"], "cpp");
     EXPECT_EQ(r[0]["version"], "0.1.0");
-    EXPECT_EQ(r[0]["ops"].size(), 7u);
-    EXPECT_EQ(r[0]["ops"][0], "clip.cohen_sutherland");
+    EXPECT_EQ(r[0]["ops"].size(), op_table().size());
+    // Sorted, as the table is (bump.* sorts before clip.*).
+    EXPECT_EQ(r[0]["ops"][0], op_table().begin()->first);
     EXPECT_EQ(r[1], json::parse(R"({"type":"result","id":7,"value":9})"));
     EXPECT_EQ(r[2], json::parse(R"({"type":"unsupported","id":8})"));
     EXPECT_EQ(r[3]["type"], "error");

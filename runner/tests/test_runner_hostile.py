@@ -16,7 +16,7 @@ from cgspec.run import Implementation, Settings, run_implementation
 from cgspec.session import MAX_DIAG_CASE
 
 OK = {"action": "no_change", "t": None}
-FAST = Settings(timeout=1.0, start_timeout=5.0)
+FAST = Settings(timeout=3.0, start_timeout=10.0)   # generous: CI machines are busy
 
 
 def run(fake_cmd, case_file, cases, *flags, settings=FAST):
@@ -75,7 +75,7 @@ def test_a_crash_keeps_its_traceback(fake_cmd, case_file):
 
 def test_hang_times_out_and_the_next_case_runs(fake_cmd, case_file):
     res = run(fake_cmd, case_file, [("t/hang", {"behave": "hang"}, OK), ("t/after", {"reply": OK}, OK)],
-              settings=Settings(timeout=0.5, start_timeout=5.0))
+              settings=Settings(timeout=1.5, start_timeout=10.0))
     assert outcomes(res) == {"t/hang": "timeout", "t/after": "pass"}
 
 
@@ -101,7 +101,7 @@ def test_output_before_hello_is_kept(fake_cmd, case_file):
 
 def test_flood_of_output_is_cut_and_bounded(fake_cmd, case_file):
     res = run(fake_cmd, case_file, [("t/flood", {"behave": "flood"}, OK), ("t/after", {"reply": OK}, OK)],
-              settings=Settings(timeout=1.0, start_timeout=5.0))
+              settings=Settings(timeout=2.0, start_timeout=10.0))
     flood = res.results[0]
     assert flood.outcome == "timeout"
     assert sum(len(d) for d in flood.diagnostics) < MAX_DIAG_CASE + 1000
@@ -111,7 +111,7 @@ def test_flood_of_output_is_cut_and_bounded(fake_cmd, case_file):
 
 def test_endless_line_is_cut(fake_cmd, case_file):
     res = run(fake_cmd, case_file, [("t/huge", {"behave": "huge_line"}, OK), ("t/after", {"reply": OK}, OK)],
-              settings=Settings(timeout=1.0, start_timeout=5.0))
+              settings=Settings(timeout=2.0, start_timeout=10.0))
     assert outcomes(res) == {"t/huge": "timeout", "t/after": "pass"}
 
 

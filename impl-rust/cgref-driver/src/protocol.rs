@@ -79,7 +79,7 @@ mod tests {
         let mut sorted = ops.clone();
         sorted.sort();
         assert_eq!(ops, sorted);
-        assert!(ops.contains(&"clip.liang_barsky") && ops.len() == 7);
+        assert!(ops.contains(&"clip.liang_barsky") && ops.len() == op_table().len());
         assert_eq!(replies[0]["name"], "cgref-rust");
         assert_eq!(replies[0]["version"], "0.1.0");
     }

@@ -7,9 +7,13 @@
 
 #![forbid(unsafe_code)]
 
+pub mod bump;
 pub mod clip;
 pub mod errors;
 pub mod image;
 pub mod numerics;
+pub mod texture;
+pub mod uv;
+pub mod vec3;
 
 pub use errors::{CgError, ErrorCode, Result};

@@ -1,6 +1,8 @@
 //! Decoding of argument values and encoding of results (spec/numerics.md#numbers-in-json).
 
 use cgref::clip::{Point2, Window};
+use cgref::image::Image;
+use cgref::vec3::Vec3;
 use cgref::{CgError, Result};
 use serde_json::{Map, Number, Value};
 
@@ -88,6 +90,26 @@ pub fn as_window(v: &Value, what: &str) -> Result<Window> {
     Ok(Window::new(bound("xmin")?, bound("ymin")?, bound("xmax")?, bound("ymax")?))
 }
 
+/// `{"width", "height", "channels", "maxval", "pixels"}`, four int tokens and an array
+/// of int tokens; other keys are ignored. Only the JSON shape is checked here: the value
+/// rules (channels 1 or 3, maxval range, pixel count, samples <= maxval) are the op's
+/// (`cgref::texture::check_image`).
+pub fn as_image(v: &Value, what: &str) -> Result<Image> {
+    if !v.is_object() {
+        return Err(CgError::invalid(format!("{what} must be an image object")));
+    }
+    let field = |k: &str| as_int(arg(v, k)?, &format!("{what}.{k}"));
+    let (width, height, channels, maxval) =
+        (field("width")?, field("height")?, field("channels")?, field("maxval")?);
+    let pixels = arg(v, "pixels")?
+        .as_array()
+        .ok_or_else(|| CgError::invalid(format!("{what}.pixels must be an array of integers")))?
+        .iter()
+        .map(|s| as_int(s, &format!("{what}.pixels[]")))
+        .collect::<Result<Vec<i64>>>()?;
+    Ok(Image { width, height, channels, maxval, pixels })
+}
+
 // The argument `name` of `args`, decoded as one type: missing or mistyped is
 // `invalid_argument` (spec/numerics.md#numbers-in-json).
 
@@ -110,6 +132,11 @@ pub fn point(args: &Value, name: &str) -> Result<Point2> {
 /// A `vec3` argument: `[x, y, z]`.
 pub fn vec3(args: &Value, name: &str) -> Result<[f64; 3]> {
     as_vector(arg(args, name)?, name)
+}
+
+/// An `image` argument.
+pub fn image(args: &Value, name: &str) -> Result<Image> {
+    as_image(arg(args, name)?, name)
 }
 
 /// A `window` (or viewport) argument.
@@ -188,6 +215,12 @@ impl<T: ToJson, const N: usize> ToJson for [T; N] {
 impl ToJson for Point2 {
     fn to_json(&self) -> Value {
         [self.x, self.y].to_json()
+    }
+}
+
+impl ToJson for Vec3 {
+    fn to_json(&self) -> Value {
+        self.to_array().to_json()
     }
 }
 
@@ -276,6 +309,18 @@ mod tests {
         assert_eq!(point(&Value::Null, "p").unwrap_err().code, ErrorCode::InvalidArgument);
         let no_ymax = parse(r#"{"w": {"xmin": 0, "ymin": 1, "xmax": 2}}"#);
         assert_eq!(window(&no_ymax, "w").unwrap_err().code, ErrorCode::InvalidArgument);
+        let img = parse(
+            r#"{"i": {"width": 2, "height": 1, "channels": 1, "maxval": 255, "pixels": [0, -0], "x": 1},
+                "big": {"width": 9223372036854775808, "height": 1, "channels": 1, "maxval": 1, "pixels": []},
+                "float": {"width": 1, "height": 1, "channels": 1, "maxval": 1, "pixels": [1.0]},
+                "nopix": {"width": 0, "height": 0, "channels": 1, "maxval": 1}}"#,
+        );
+        let i = image(&img, "i").unwrap();
+        assert_eq!((i.width, i.height, i.channels, i.maxval, i.pixels), (2, 1, 1, 255, vec![0, 0]));
+        for bad in ["big", "float", "nopix", "missing"] {
+            assert_eq!(image(&img, bad).unwrap_err().code, ErrorCode::InvalidArgument, "{bad}");
+        }
+        assert_eq!(image(&args, "p").unwrap_err().code, ErrorCode::InvalidArgument);
         let e = parse(r#"{"mode": "lecture", "bad": "Lecture"}"#);
         assert_eq!(enumeration(&e, "mode", &["lecture", "periodic"]), Ok("lecture"));
         assert!(enumeration(&e, "bad", &["lecture", "periodic"]).is_err());

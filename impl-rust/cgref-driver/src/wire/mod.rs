@@ -3,8 +3,10 @@
 //! [`op_table`] maps each op name to a function of the call's `args` object that returns
 //! the JSON result. Each area registers its ops from its own module.
 
+pub mod bump;
 pub mod clip;
 pub mod codec;
+pub mod texture;
 
 use cgref::Result;
 use serde_json::Value;
@@ -19,7 +21,9 @@ pub type OpTable = BTreeMap<&'static str, OpFn>;
 /// Every op this implementation answers.
 pub fn op_table() -> OpTable {
     let mut table = OpTable::new();
+    bump::register(&mut table);
     clip::register(&mut table);
+    texture::register(&mut table);
     table
 }
 
