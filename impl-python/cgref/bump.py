@@ -41,7 +41,7 @@ PARAM_DEFAULTS = {
 }
 
 
-# spec/bump.md#helpers -------------------------------------------------------------------
+# spec/bump.md#vectors, #overflow ----------------------------------------------------------
 
 def _finite(*values: float) -> bool:
     return all(math.isfinite(v) for v in values)
