@@ -103,3 +103,55 @@ vectors-check: vectors
 
 clean:
 	rm -rf build impl-rust/target
+
+# --- fuzzing the PPM decoders (spec/ppm.md#porting) -------------------------------------
+# `make fuzz-ppm` (add -j2 to run both at once) builds and runs the C++ libFuzzer target
+# (clang, ASan + UBSan: impl-cpp/fuzz/fuzz_ppm.cpp) and the Rust cargo-fuzz target
+# (impl-rust/fuzz, fuzz_ppm) for FUZZ_SECONDS each, seeded with every input of
+# cases/ppm/decode.json. Corpora, logs and crash artifacts stay in build/fuzz/ (and
+# cargo-fuzz's own folders in impl-rust/fuzz/), all ignored by git. On a fresh Debian
+# machine it installs clang with its libFuzzer and sanitizer runtimes (apt: clang,
+# libclang-rt-14-dev) and cargo-fuzz (crates.io); cargo-fuzz needs nightly Rust: the
+# rustup nightly toolchain when there is one, else stable with RUSTC_BOOTSTRAP=1.
+# The PPM vector generator runs netpbm's programs, so apt-deps installs netpbm too.
+APT_PACKAGES += netpbm
+vectors: apt-deps
+
+FUZZ_SECONDS  ?= 600
+FUZZ_DIR      := build/fuzz
+FUZZ_APT      := clang libclang-rt-14-dev
+FUZZ_CXXFLAGS := -std=c++17 -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined \
+                 -fno-sanitize-recover=undefined
+FUZZ_CARGO     = $(shell rustup run nightly cargo --version >/dev/null 2>&1 && echo "cargo +nightly" || echo "env RUSTC_BOOTSTRAP=1 cargo")
+FUZZ_FLAGS     = -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -timeout=10 -dict=$(CURDIR)/$(FUZZ_DIR)/ppm.dict
+
+.PHONY: fuzz-ppm fuzz-ppm-deps fuzz-ppm-seeds fuzz-ppm-cpp fuzz-ppm-rust
+
+fuzz-ppm: fuzz-ppm-cpp fuzz-ppm-rust
+
+fuzz-ppm-deps: apt-deps
+	@missing=$$(for p in $(FUZZ_APT); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing apt packages: $$missing"; \
+	  $(SUDO) apt-get update -qq && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	fi
+	@command -v cargo-fuzz >/dev/null || $(CARGO) install cargo-fuzz --locked
+
+fuzz-ppm-seeds: venv
+	@mkdir -p $(FUZZ_DIR)/seeds_ppm $(FUZZ_DIR)/corpus_ppm_cpp $(FUZZ_DIR)/corpus_ppm_rust \
+	  $(FUZZ_DIR)/artifacts_cpp $(FUZZ_DIR)/artifacts_rust
+	@$(PY) -c 'from cgspec.vectors.ppm import write_fuzz_seeds; write_fuzz_seeds("$(FUZZ_DIR)/seeds_ppm")'
+	@printf '%s\n' '"P6"' '"P5"' '"P3"' '"P2"' '"#"' '"\x0a"' '"\x0d\x0a"' '"\x0b"' '"\x0c"' '"\x09"' \
+	  '"255"' '"256"' '"65535"' '"65536"' '"4096"' '"16777216"' '"16777217"' '"0"' '"="' '"=="' \
+	  > $(FUZZ_DIR)/ppm.dict
+
+fuzz-ppm-cpp: fuzz-ppm-deps fuzz-ppm-seeds
+	clang++ $(FUZZ_CXXFLAGS) -Iimpl-cpp/include -Iimpl-cpp/driver impl-cpp/fuzz/fuzz_ppm.cpp \
+	  impl-cpp/src/ppm.cpp impl-cpp/driver/wire_ppm.cpp -o $(FUZZ_DIR)/fuzz_ppm
+	$(FUZZ_DIR)/fuzz_ppm $(FUZZ_FLAGS) -artifact_prefix=$(FUZZ_DIR)/artifacts_cpp/ \
+	  $(FUZZ_DIR)/corpus_ppm_cpp $(FUZZ_DIR)/seeds_ppm 2>&1 | tee $(FUZZ_DIR)/fuzz_ppm_cpp.log | grep -v '^#[0-9]*.*\(REDUCE\|NEW\)'
+
+fuzz-ppm-rust: fuzz-ppm-deps fuzz-ppm-seeds
+	cd impl-rust/fuzz && $(FUZZ_CARGO) fuzz run fuzz_ppm $(CURDIR)/$(FUZZ_DIR)/corpus_ppm_rust \
+	  $(CURDIR)/$(FUZZ_DIR)/seeds_ppm -- $(FUZZ_FLAGS) -artifact_prefix=$(CURDIR)/$(FUZZ_DIR)/artifacts_rust/ \
+	  2>&1 | tee $(CURDIR)/$(FUZZ_DIR)/fuzz_ppm_rust.log | grep -v '^#[0-9]*.*\(REDUCE\|NEW\)'

@@ -28,7 +28,8 @@ add_library(cgref STATIC
   src/clip.cpp
   src/texture.cpp
   src/uv.cpp
-  src/bump.cpp)
+  src/bump.cpp
+  src/ppm.cpp)
 target_include_directories(cgref PUBLIC include)
 
 # JSON <-> library types, the op table and the protocol loop.
@@ -37,6 +38,7 @@ add_library(cgref_wire STATIC
   driver/wire_clip.cpp
   driver/wire_texture.cpp
   driver/wire_bump.cpp
+  driver/wire_ppm.cpp
   driver/serve.cpp)
 target_include_directories(cgref_wire PUBLIC driver)
 target_link_libraries(cgref_wire PUBLIC cgref nlohmann_json::nlohmann_json)
@@ -55,6 +57,7 @@ add_executable(cgref-tests
   tests/test_clip.cpp
   tests/test_texture.cpp
   tests/test_bump.cpp
+  tests/test_ppm.cpp
   tests/test_wire.cpp
   tests/test_vectors.cpp)
 target_link_libraries(cgref-tests PRIVATE cgref_wire GTest::gtest GTest::gtest_main)

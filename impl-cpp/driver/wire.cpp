@@ -133,6 +133,7 @@ const OpTable &op_table() {
         register_clip_ops(ops);
         register_texture_ops(ops);
         register_bump_ops(ops);
+        register_ppm_ops(ops);
         // Later areas: ...
         return ops;
     }();

@@ -70,6 +70,7 @@ json encode(const std::optional<T> &v) {
 void register_clip_ops(OpTable &ops);
 void register_texture_ops(OpTable &ops);  // texture.* and uv.*
 void register_bump_ops(OpTable &ops);
+void register_ppm_ops(OpTable &ops);
 
 // Every area's ops; built once.
 const OpTable &op_table();

@@ -165,6 +165,60 @@ def viewport_args(draw, nonfinite: bool = False) -> dict[str, Any]:
     return a
 
 
+# --- PPM ------------------------------------------------------------------------------
+
+WHITESPACE = [b" ", b"\t", b"\n", b"\r", b"\x0b", b"\x0c"]
+
+
+@st.composite
+def ppm_bytes(draw) -> bytes:
+    """Netpbm files of every magic, well formed or broken in one of the ways spec/ppm.md lists:
+    header layouts with comments and all six whitespace bytes, samples at and past maxval,
+    truncations, flipped and inserted bytes, sizes at the limit."""
+    magic = draw(st.sampled_from([b"P6", b"P3", b"P5", b"P2", b"P1", b"P4", b"P7", b"p6", b"P"]))
+    w = draw(st.one_of(st.integers(0, 4), st.sampled_from([4096, 16777216, 16777217, 2**32])))
+    h = draw(st.one_of(st.integers(0, 4), st.sampled_from([4096, 2**31])))
+    maxval = draw(st.sampled_from([1, 2, 15, 255, 256, 65535, 0, 65536]))
+    sep = lambda: draw(st.lists(st.sampled_from(WHITESPACE + [b"#c\n", b"# x\r"]), min_size=1, max_size=3))  # noqa: E731
+    fields = [draw(st.sampled_from([str(v).encode(), b"0" + str(v).encode(), b"+" + str(v).encode()]))
+              if draw(st.integers(0, 9)) else str(v).encode() + b"x" for v in (w, h, maxval)]
+    out = magic
+    for f in fields:
+        out += b"".join(sep()) + f
+    out += draw(st.sampled_from(WHITESPACE + [b"#c\n"]))
+    channels = 1 if magic in (b"P5", b"P2") else 3
+    n = min(w * h, 64) * channels
+    top = max(min(maxval, 65535), 1)
+    samples = draw(st.lists(st.one_of(st.integers(0, top), st.just(top + 1)), min_size=n, max_size=n))
+    if magic in (b"P3", b"P2"):
+        out += b" ".join(str(v).encode() for v in samples) + draw(st.sampled_from([b"\n", b"", b" "]))
+    else:
+        width = 2 if maxval > 255 else 1
+        out += b"".join(min(v, 256 ** width - 1).to_bytes(width, "big") for v in samples)
+    edit = draw(st.sampled_from(["none", "none", "truncate", "flip", "insert", "append"]))
+    if edit == "truncate" and out:
+        out = out[:draw(st.integers(0, len(out) - 1))]
+    elif edit == "flip" and out:
+        i = draw(st.integers(0, len(out) - 1))
+        out = out[:i] + bytes([out[i] ^ draw(st.integers(1, 255))]) + out[i + 1:]
+    elif edit == "insert":
+        i = draw(st.integers(0, len(out)))
+        out = out[:i] + draw(st.binary(min_size=1, max_size=3)) + out[i:]
+    elif edit == "append":
+        out += draw(st.binary(max_size=8))
+    return out
+
+
+@st.composite
+def ppm_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    import base64
+    data = draw(st.one_of(ppm_bytes(), ppm_bytes(), st.binary(max_size=64)))
+    text = base64.b64encode(data).decode()
+    if nonfinite and draw(st.integers(0, 4)) == 0:   # the "non-finite" pass: broken base64
+        text = draw(st.sampled_from([text + "=", text.replace("A", "-"), " " + text, text[:-1], "QR=="]))
+    return {"data": text}
+
+
 # --- generic, from the catalogue -----------------------------------------------------
 
 def from_type(node: dict[str, Any], nonfinite: bool = False) -> st.SearchStrategy[Any]:
@@ -199,6 +253,7 @@ OP_STRATEGIES: dict[str, Callable[[bool], st.SearchStrategy[dict[str, Any]]]] = 
     "clip.lb_rule": lb_rule_args,
     "clip.liang_barsky": segment_args,
     "clip.window_to_viewport": viewport_args,
+    "ppm.decode": ppm_args,
 }
 
 

@@ -12,6 +12,7 @@ pub mod clip;
 pub mod errors;
 pub mod image;
 pub mod numerics;
+pub mod ppm;
 pub mod texture;
 pub mod uv;
 pub mod vec3;

@@ -6,6 +6,7 @@
 pub mod bump;
 pub mod clip;
 pub mod codec;
+pub mod ppm;
 pub mod texture;
 
 use cgref::Result;
@@ -24,6 +25,7 @@ pub fn op_table() -> OpTable {
     bump::register(&mut table);
     clip::register(&mut table);
     texture::register(&mut table);
+    ppm::register(&mut table);
     table
 }
 

@@ -1,0 +1,81 @@
+// Protocol bindings of the ppm ops (spec/ops/ppm.json): canonical base64 in, the image
+// object out.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cgref/errors.h"
+#include "cgref/ppm.h"
+#include "wire.h"
+
+namespace cgref::wire {
+
+namespace {
+
+int b64_value(unsigned char c) {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    if (c == '+') return 62;
+    if (c == '/') return 63;
+    return -1;
+}
+
+}  // namespace
+
+// spec/ppm.md#base64: standard alphabet, padded, canonical (unused bits zero), nothing else.
+std::vector<uint8_t> decode_base64(const std::string &s, const std::string &what) {
+    if (s.size() % 4 != 0) throw invalid(what + " is not padded base64 (length not a multiple of 4)");
+    std::vector<uint8_t> out;
+    out.reserve(s.size() / 4 * 3);
+    for (size_t i = 0; i < s.size(); i += 4) {
+        const bool last = i + 4 == s.size();
+        int v[4];
+        int pad = 0;
+        for (int k = 0; k < 4; ++k) {
+            unsigned char c = static_cast<unsigned char>(s[i + k]);
+            if (c == '=' && last && k >= 2) {
+                v[k] = 0;
+                ++pad;
+                continue;
+            }
+            if (pad > 0) throw invalid(what + " has characters after its padding");
+            v[k] = b64_value(c);
+            if (v[k] < 0) throw invalid(what + " has a character outside the base64 alphabet");
+        }
+        uint32_t quad = (static_cast<uint32_t>(v[0]) << 18) | (static_cast<uint32_t>(v[1]) << 12) |
+                        (static_cast<uint32_t>(v[2]) << 6) | static_cast<uint32_t>(v[3]);
+        if (pad == 2 && (v[1] & 0x0F) != 0) throw invalid(what + " is not canonical base64");
+        if (pad == 1 && (v[2] & 0x03) != 0) throw invalid(what + " is not canonical base64");
+        out.push_back(static_cast<uint8_t>(quad >> 16));
+        if (pad < 2) out.push_back(static_cast<uint8_t>(quad >> 8));
+        if (pad < 1) out.push_back(static_cast<uint8_t>(quad));
+    }
+    return out;
+}
+
+namespace {
+
+json encode(const ppm::Image &img) {
+    json pixels = json::array();
+    pixels.get_ref<json::array_t &>().reserve(img.pixels.size());
+    for (uint16_t s : img.pixels) pixels.push_back(s);
+    return {{"width", img.width},
+            {"height", img.height},
+            {"channels", img.channels},
+            {"maxval", img.maxval},
+            {"pixels", std::move(pixels)}};
+}
+
+}  // namespace
+
+void register_ppm_ops(OpTable &ops) {
+    ops["ppm.decode"] = [](const json &a) {
+        const json &v = arg(a, "data");
+        if (!v.is_string()) throw invalid("data must be a base64 string");
+        std::vector<uint8_t> bytes = decode_base64(v.get_ref<const std::string &>(), "data");
+        return encode(ppm::decode_ppm(bytes));
+    };
+}
+
+}  // namespace cgref::wire
