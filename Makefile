@@ -155,3 +155,49 @@ fuzz-ppm-rust: fuzz-ppm-deps fuzz-ppm-seeds
 	cd impl-rust/fuzz && $(FUZZ_CARGO) fuzz run fuzz_ppm $(CURDIR)/$(FUZZ_DIR)/corpus_ppm_rust \
 	  $(CURDIR)/$(FUZZ_DIR)/seeds_ppm -- $(FUZZ_FLAGS) -artifact_prefix=$(CURDIR)/$(FUZZ_DIR)/artifacts_rust/ \
 	  2>&1 | tee $(CURDIR)/$(FUZZ_DIR)/fuzz_ppm_rust.log | grep -v '^#[0-9]*.*\(REDUCE\|NEW\)'
+
+# --- grading (spec/grading.md) ----------------------------------------------------------
+# `make test-grade`: the grading suite — rubrics, scores and formats, each sandbox limit
+# against a hostile fake, the four starter kits built and graded, and the end-to-end demo.
+# `make test-report`: `cgspec report` in headless Chromium (Debian's chromium driven by
+# playwright-core from npm; no browser download); the screenshot is build/report/report.png.
+# `make grade-demo`: the issue's "done when" through the cgspec command (build/grade-demo).
+# On a fresh Debian machine they install what they need: a JDK and Maven for the Java kit,
+# chromium and node for the report test, then `npm ci` in runner/tests/html.
+REPORT_DIR := build/report
+HTML_TEST  := runner/tests/html
+
+.PHONY: test-grade test-report grade-demo grade-deps report-deps
+test: test-grade test-report
+
+grade-deps: apt-deps
+	@missing=""; command -v javac >/dev/null || missing="$$missing default-jdk-headless"; \
+	command -v mvn >/dev/null || missing="$$missing maven"; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing apt packages:$$missing"; \
+	  $(SUDO) apt-get update -qq && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	fi
+
+test-grade: venv build grade-deps
+	CGSPEC_SLOW=1 $(PY) -m pytest -q runner/tests/grade
+
+grade-demo: venv build
+	$(PY) -m cgspec.grade.demo build/grade-demo
+
+report-deps:
+	@missing=""; [ -x /usr/bin/chromium ] || missing="$$missing chromium"; \
+	command -v node >/dev/null || missing="$$missing nodejs"; command -v npm >/dev/null || missing="$$missing npm"; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing apt packages:$$missing"; \
+	  $(SUDO) apt-get update -qq && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	fi
+	@[ $(HTML_TEST)/node_modules/.package-lock.json -nt $(HTML_TEST)/package-lock.json ] || \
+	  (cd $(HTML_TEST) && npm ci --no-audit --no-fund --loglevel=error)
+
+test-report: venv report-deps
+	@mkdir -p $(REPORT_DIR)
+	$(CGSPEC) run --impl python --impl 'broken=env MUTANT=cs-order $(PY) runner/tests/fakes/mutant_python.py' \
+	  --op 'clip.*' --format json --output $(REPORT_DIR)/results.json --quiet || [ $$? = 1 ]
+	$(CGSPEC) report $(REPORT_DIR)/results.json -o $(REPORT_DIR)/report.html
+	cd $(HTML_TEST) && RESULTS=$(CURDIR)/$(REPORT_DIR)/results.json REPORT=$(CURDIR)/$(REPORT_DIR)/report.html \
+	  SCREENSHOT=$(CURDIR)/$(REPORT_DIR)/report.png node --test report.test.mjs

@@ -197,6 +197,10 @@ def build_parser() -> argparse.ArgumentParser:
     fz.add_argument("--no-write", dest="write", action="store_false",
                     help="do not write shrunk failures as regression vectors")
     fz.set_defaults(func=cmd_fuzz)
+
+    # grading: grade, rubric, scaffold, report, autograder (spec/grading.md)
+    from .grade.commands import add_commands as add_grade_commands
+    add_grade_commands(sub)
     return p
 
 

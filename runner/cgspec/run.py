@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import subprocess
 import time
 from collections import deque
 from dataclasses import dataclass, field
@@ -32,6 +33,8 @@ class Settings:
     start_timeout: float = 10.0         # for the hello reply
     window: int = 64                    # calls in flight
     max_start_failures: int = 3
+    run_timeout: Optional[float] = None     # whole run, seconds; the rest is reported timeout
+    output_limit: Optional[int] = None      # bytes of stdout+stderr per process before it is cut off
 
 
 @dataclass
@@ -56,6 +59,7 @@ class ImplRun:
     hello: Optional[dict[str, Any]]
     results: list[CaseResult]
     starts: int = 0
+    run_timed_out: bool = False
 
 
 # --- judging one reply ----------------------------------------------------------------
@@ -105,17 +109,23 @@ class _Runner:
         self.starts = 0
         self.start_diag = Diagnostics()
         self.head_since = 0.0           # when the current head call became the oldest unanswered
+        self.run_deadline: Optional[float] = None
+        self.run_timed_out = False
 
     def start(self) -> tuple[bool, str, str]:
         """Start and greet; (ok, outcome if not ok, reason)."""
         self.starts += 1
         try:
-            self.proc = Process(self.impl.command, self.impl.cwd, self.impl.env, self.impl.preexec_fn)
-        except OSError as e:
+            self.proc = Process(self.impl.command, self.impl.cwd, self.impl.env, self.impl.preexec_fn,
+                                output_limit=self.s.output_limit)
+        except (OSError, subprocess.SubprocessError) as e:
             self.proc = None
             return False, "crash", f"could not start: {e}"
         diag = Diagnostics()
-        hello, failure = greet(self.proc, self.s.start_timeout, diag)
+        start_timeout = self.s.start_timeout
+        if self.run_deadline is not None:
+            start_timeout = max(min(start_timeout, self.run_deadline - time.monotonic()), 0.0)
+        hello, failure = greet(self.proc, start_timeout, diag)
         if failure is not None:
             self.stop(diag)
             return False, failure[0], failure[1]
@@ -158,7 +168,25 @@ class _Runner:
             results[i] = r
             self.progress(1)
 
+        if self.s.run_timeout is not None:
+            self.run_deadline = time.monotonic() + self.s.run_timeout
+
+        def out_of_time() -> bool:
+            return self.run_deadline is not None and time.monotonic() >= self.run_deadline
+
         while pending or inflight:
+            if out_of_time():
+                self.run_timed_out = True
+                for i, _, _ in reversed(inflight):
+                    pending.appendleft(i)
+                inflight.clear()
+                for i in list(pending):
+                    finish(i, CaseResult(self.impl.label, cases[i], "timeout",
+                                         note=f"whole-run timeout: the run passed {self.s.run_timeout:g} s "
+                                              "before this case was answered"))
+                pending.clear()
+                self.stop()
+                break
             if self.proc is None:
                 ok, outcome, why = self.start()
                 if not ok:
@@ -193,12 +221,18 @@ class _Runner:
                 self.start_diag = Diagnostics()
             started = max(sent_at, self.head_since)
             deadline = started + self.s.timeout
+            if self.run_deadline is not None:
+                deadline = min(deadline, self.run_deadline)
             reply, failure = await_reply(self.proc, head_id, deadline, diag)
             inflight.popleft()
             self.head_since = time.monotonic()
             elapsed = self.head_since - started
             if failure is not None:
                 outcome, note = failure
+                if outcome == "timeout" and out_of_time():
+                    self.run_timed_out = True
+                    note = (f"whole-run timeout: the run passed {self.s.run_timeout:g} s "
+                            "while this reply was awaited")
                 finish(head, CaseResult(self.impl.label, cases[head], outcome, note=note,
                                         diagnostics=diag.render(), seconds=elapsed))
                 # the rest of the pipeline goes to a fresh process, in order
@@ -221,7 +255,7 @@ def run_implementation(impl: Implementation, cases: list[Case], settings: Settin
                        cat: Optional[Catalogue] = None) -> ImplRun:
     r = _Runner(impl, settings, cat or catalogue(), progress)
     results = r.run(cases)
-    return ImplRun(impl, r.hello, results, r.starts)
+    return ImplRun(impl, r.hello, results, r.starts, r.run_timed_out)
 
 
 def hello_only(impl: Implementation, settings: Settings = Settings()) -> Optional[dict[str, Any]]:

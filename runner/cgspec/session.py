@@ -68,8 +68,12 @@ class Event:
     EOF = "eof"
 
 
-def _read_lines(stream, sink: Callable[[bytes, bool], None], max_len: int) -> None:
-    """Split a byte stream into lines, keeping at most max_len bytes of each."""
+def _read_lines(stream, sink: Callable[[bytes, bool], None], max_len: int,
+                count: Optional[Callable[[int], bool]] = None) -> None:
+    """Split a byte stream into lines, keeping at most max_len bytes of each.
+
+    `count`, if given, is told the size of every chunk read; when it returns False the
+    stream is read no further (the output cap, see Process)."""
     buf = bytearray()
     cut = False
     fd = stream.fileno()
@@ -77,6 +81,8 @@ def _read_lines(stream, sink: Callable[[bytes, bool], None], max_len: int) -> No
         while True:
             chunk = os.read(fd, 65536)
             if not chunk:
+                break
+            if count is not None and not count(len(chunk)):
                 break
             start = 0
             while True:
@@ -138,10 +144,19 @@ def shape_error(msg: dict[str, Any]) -> Optional[str]:
 
 
 class Process:
-    """A running implementation: send lines, receive events, kill the whole group."""
+    """A running implementation: send lines, receive events, kill the whole group.
+
+    `output_limit` (bytes, stdout and stderr together, over the life of the process) is the
+    output cap: past it the process group is killed and `output_cut` is set, so the case
+    awaiting a reply ends as a crash whose note says the program was cut off."""
 
     def __init__(self, command: Union[str, Sequence[str]], cwd: Optional[str] = None,
-                 env: Optional[dict[str, str]] = None, preexec_fn: Optional[Callable[[], None]] = None):
+                 env: Optional[dict[str, str]] = None, preexec_fn: Optional[Callable[[], None]] = None,
+                 output_limit: Optional[int] = None):
+        self.output_limit = output_limit
+        self.output_bytes = 0
+        self.output_cut = False
+        self._count_lock = threading.Lock()
         shell = isinstance(command, str)
         self.proc = subprocess.Popen(
             command, shell=shell, cwd=cwd, env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
@@ -165,8 +180,21 @@ class Process:
     def _pump_stdout(self) -> None:
         def sink(raw: bytes, cut: bool) -> None:
             self._put((Event.LINE, raw.decode("utf-8", errors="replace"), cut, time.monotonic()))
-        _read_lines(self.proc.stdout, sink, MAX_MESSAGE)
+        _read_lines(self.proc.stdout, sink, MAX_MESSAGE, self._count if self.output_limit else None)
         self._put((Event.EOF, "", False, time.monotonic()))
+
+    def _count(self, n: int) -> bool:
+        """Add n bytes of output; past the cap, kill the group and stop reading."""
+        with self._count_lock:
+            self.output_bytes += n
+            over = self.output_bytes > self.output_limit
+            if over and not self.output_cut:
+                self.output_cut = True
+                try:
+                    os.killpg(self.proc.pid, signal.SIGKILL)
+                except (ProcessLookupError, PermissionError):
+                    pass
+        return not over
 
     def _put(self, ev: tuple[str, str, bool, float]) -> None:
         while self._alive:
@@ -183,7 +211,7 @@ class Process:
                 if len(self.stderr) == self.stderr.maxlen:
                     self.stderr_dropped += 1
                 self.stderr.append((text, cut or len(raw) > MAX_DIAG_LINE, time.monotonic()))
-        _read_lines(self.proc.stderr, sink, MAX_DIAG_LINE + 1)
+        _read_lines(self.proc.stderr, sink, MAX_DIAG_LINE + 1, self._count if self.output_limit else None)
 
     def _pump_stdin(self) -> None:
         while True:
@@ -224,6 +252,13 @@ class Process:
         for text, cut, _ in lines:
             diag.add("stderr", text, cut)
         diag.dropped += dropped
+
+    def cut_note(self) -> str:
+        """The note for a process the output cap stopped, else ""."""
+        if not self.output_cut:
+            return ""
+        return (f"output cap: the program wrote more than {self.output_limit} bytes to stdout and stderr "
+                "and was cut off (killed)")
 
     def exit_description(self) -> str:
         code = self.proc.poll()
@@ -279,6 +314,8 @@ def greet(proc: Process, timeout: float, diag: Diagnostics) -> tuple[Optional[di
         kind, line, cut, _ = ev
         if kind == Event.EOF:
             proc.wait_exit(1.0)
+            if proc.cut_note():
+                return None, ("crash", f"no hello reply: {proc.cut_note()}")
             return None, ("crash", f"no hello reply: the process {proc.exit_description()}")
         msg = None if cut else parse_protocol(line)
         if msg is None:
@@ -304,6 +341,8 @@ def await_reply(proc: Process, cid: int, deadline: float,
             if kind == Event.EOF:
                 proc.wait_exit(1.0)
                 proc.join_stderr(1.0)   # a crash's traceback belongs to this case
+                if proc.cut_note():
+                    return None, ("crash", proc.cut_note())
                 return None, ("crash", f"the process {proc.exit_description()} while a reply was awaited")
             msg = None if cut else parse_protocol(line)
             if msg is None:

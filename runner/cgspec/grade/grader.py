@@ -1,0 +1,119 @@
+"""Grading one submission: sandbox, build, run, score (spec/grading.md#flow).
+
+Whatever happens — the sandbox refused, the build failed, the program never said hello,
+crashed or timed out on every vector — the result is a Grade that every format can
+write, with a visible "could not run" test giving the reason; never a silent zero.
+"""
+
+from __future__ import annotations
+
+import random
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Optional, Sequence, Union
+
+from ..cases import Case, display_path, vector_set_hash
+from ..run import CaseResult, Settings, run_implementation
+from .rubric import Rubric
+from .sandbox import Limits, Sandbox, SandboxError
+from .score import Grade, detect_could_not_run, provenance, score_items
+
+
+@dataclass
+class GradeOptions:
+    limits: Limits = field(default_factory=Limits)
+    build: Optional[str] = None             # the build command, run in the submission folder
+    sandbox: bool = True
+    allow_network: bool = False
+    in_place: bool = False
+    seed: Optional[int] = None              # shuffles the order the vectors are sent in
+    window: int = 64
+    keep_workdir: bool = False
+
+
+def command_text(command: Union[str, Sequence[str]]) -> str:
+    return command if isinstance(command, str) else " ".join(command)
+
+
+def grade_submission(label: str, command: Union[str, Sequence[str]], submission: Optional[Union[str, Path]],
+                     cases: list[Case], files: list[Path], rubric: Rubric, opts: GradeOptions,
+                     progress: Optional[Callable[[int], None]] = None) -> Grade:
+    started = time.time()
+    t0 = time.monotonic()
+    by_item, ungraded = rubric.assign(cases)
+    graded_cases = [c for i in sorted(by_item) for c in by_item[i]]
+    g = Grade(label, command_text(command), str(submission) if submission else None, rubric, [],
+              provenance(vector_set_hash(files), [display_path(f) for f in files], rubric, opts.seed, rubric.level),
+              started=started)
+    if ungraded:
+        g.notes.append(f"{len(ungraded)} vectors are graded by no rubric item (ops: "
+                       f"{', '.join(sorted({c.op for c in ungraded}))}); they were not run")
+
+    def finish(results: dict[str, CaseResult]) -> Grade:
+        rs = {i: [results[c.id] for c in cs if c.id in results] for i, cs in by_item.items()}
+        # cases never run (could not run before the run started) count as failed, with the reason
+        for i, cs in by_item.items():
+            for c in cs:
+                if c.id not in results:
+                    rs[i].append(CaseResult(label, c, "crash", note=g.could_not_run or "not run"))
+        g.items, notes = score_items(rubric, rs)
+        g.notes.extend(notes)
+        g.seconds = time.monotonic() - t0
+        return g
+
+    sandbox: Optional[Sandbox] = None
+    try:
+        try:
+            sandbox = Sandbox.create(submission, opts.limits, opts.allow_network, opts.sandbox, opts.in_place)
+        except (SandboxError, OSError) as e:
+            g.could_not_run = f"the grader's sandbox could not be set up: {e}"
+            return finish({})
+        g.sandbox = sandbox.describe()
+        if opts.build:
+            b = sandbox.build(opts.build, opts.limits.build_timeout)
+            g.build = b.as_dict()
+            if not b.ok:
+                g.could_not_run = f"the build failed: `{opts.build}`: {b.status}"
+                return finish({})
+        order = list(graded_cases)
+        if opts.seed is not None:
+            random.Random(opts.seed).shuffle(order)
+        settings = Settings(level=rubric.level, timeout=opts.limits.timeout,
+                            start_timeout=max(opts.limits.timeout, opts.limits.start_timeout), window=opts.window,
+                            run_timeout=opts.limits.run_timeout,
+                            output_limit=int(opts.limits.output_mb * 1024 * 1024) if opts.sandbox else None)
+        impl = sandbox.implementation(label, command)
+        run = run_implementation(impl, order, settings, progress)
+        g.run = run
+        results = {r.case.id: r for r in run.results}
+        cut = [r for r in run.results if "output cap:" in r.note]
+        if cut:
+            g.notes.append(f"output cap: the program was cut off {len(cut)} time(s) for printing more than "
+                           f"{opts.limits.output_mb:g} MiB (e.g. at {cut[0].case.id})")
+        if run.run_timed_out:
+            n = sum("whole-run timeout" in r.note for r in run.results)
+            g.notes.append(f"whole-run timeout: the run was stopped after {opts.limits.run_timeout:g} s; "
+                           f"{n} vectors were not answered in time")
+        dead = detect_could_not_run(run.results)
+        if dead is not None:
+            g.could_not_run, first = dead
+            if first.diagnostics and _may_show(rubric, first):
+                g.could_not_run_detail = first.diagnostics
+        return finish(results)
+    except Exception as e:  # the report is written whatever broke
+        g.could_not_run = f"internal error of the grader: {e!r}"
+        g.could_not_run_detail = traceback.format_exc().splitlines()[-20:]
+        return finish({})
+    finally:
+        if sandbox is not None:
+            sandbox.close(keep=opts.keep_workdir)
+
+
+def _may_show(rubric: Rubric, r: CaseResult) -> bool:
+    """The program's output of a case may be shown unless that case's item shows nothing."""
+    for item in rubric.items:
+        if item.selects(r.case):
+            return item.show != "none"
+    return False
