@@ -125,7 +125,7 @@ def cmd_fuzz(a: argparse.Namespace) -> int:
     console.print(f"cgspec fuzz · profile {a.profile} · {examples} examples per op (+{max(examples // 4, 20)} "
                   f"non-finite) · seed {a.seed} · level {a.level} · {', '.join(i.label for i in impls)}")
     table = Table(title="differential fuzzing")
-    for col in ("op", "inputs", "examples", "compared", "examples/s", "result"):
+    for col in ("op", "inputs", "examples", "compared", "results", "examples/s", "verdict"):
         table.add_column(col)
     found = 0
     total_examples, total_seconds = 0, 0.0
@@ -142,7 +142,7 @@ def cmd_fuzz(a: argparse.Namespace) -> int:
                     where = write_regression(f, a.seed) if a.write else "not written (--no-write)"
                     verdict = f"[red]{f.problem}[/]\n  args {json.dumps(f.args)[:300]}\n  → {where}"
                 table.add_row(op, "non-finite" if nonfinite else "finite", str(f.examples), str(f.compared),
-                              f"{f.rate:.0f}", verdict)
+                              str(f.results), f"{f.rate:.0f}", verdict)
     finally:
         for c in clients:
             c.close()

@@ -51,6 +51,7 @@ class OpFuzz:
     answers: dict[str, str] = field(default_factory=dict)
     written: Optional[str] = None
     compared: int = 0            # examples where at least two implementations answered
+    results: int = 0             # examples answered with a result (not an error): the strategy's reach
 
     @property
     def rate(self) -> float:
@@ -105,6 +106,8 @@ def fuzz_op(op: str, clients: list[Client], examples: int, seed: int, level: str
         answers = {c.impl.label: c.call(op, args) for c in clients}
         if sum(a.kind in ("result", "error") for a in answers.values()) >= 2:
             out.compared += 1
+        if any(a.kind == "result" for a in answers.values()):
+            out.results += 1
         problem = disagreement(op, answers, level)
         if problem:
             raise Disagreement(problem, args, answers)

@@ -175,27 +175,36 @@ def ppm_bytes(draw) -> bytes:
     """Netpbm files of every magic, well formed or broken in one of the ways spec/ppm.md lists:
     header layouts with comments and all six whitespace bytes, samples at and past maxval,
     truncations, flipped and inserted bytes, sizes at the limit."""
-    magic = draw(st.sampled_from([b"P6", b"P3", b"P5", b"P2", b"P1", b"P4", b"P7", b"p6", b"P"]))
-    w = draw(st.one_of(st.integers(0, 4), st.sampled_from([4096, 16777216, 16777217, 2**32])))
-    h = draw(st.one_of(st.integers(0, 4), st.sampled_from([4096, 2**31])))
-    maxval = draw(st.sampled_from([1, 2, 15, 255, 256, 65535, 0, 65536]))
-    sep = lambda: draw(st.lists(st.sampled_from(WHITESPACE + [b"#c\n", b"# x\r"]), min_size=1, max_size=3))  # noqa: E731
-    fields = [draw(st.sampled_from([str(v).encode(), b"0" + str(v).encode(), b"+" + str(v).encode()]))
-              if draw(st.integers(0, 9)) else str(v).encode() + b"x" for v in (w, h, maxval)]
+    magic = draw(st.sampled_from([b"P6", b"P3", b"P5", b"P2"] * 3 + [b"P1", b"P4", b"P7", b"p6", b"P"]))
+    w = draw(st.one_of(st.integers(1, 4), st.integers(1, 4), st.sampled_from([0, 4096, 16777216, 16777217, 2**32])))
+    h = draw(st.one_of(st.integers(1, 4), st.integers(1, 4), st.sampled_from([0, 4096, 2**31])))
+    maxval = draw(st.sampled_from([255, 1, 2, 15, 255, 256, 65535, 65535, 0, 65536]))
+    def sep() -> bytes:   # whitespace first (a comment may not touch the token before it), then more
+        first = draw(st.sampled_from(WHITESPACE))
+        rest = draw(st.lists(st.sampled_from(WHITESPACE + [b"#c\n", b"# x\r"]), max_size=2))
+        return first + b"".join(rest)
+
+    def number(v: int) -> bytes:
+        kind = draw(st.integers(0, 19))   # hypothesis leans to small draws: 0 is the plain number
+        return (str(v).encode() if kind < 17 else
+                b"0" + str(v).encode() if kind == 17 else b"+" + str(v).encode() if kind == 18 else str(v).encode() + b"x")
     out = magic
-    for f in fields:
-        out += b"".join(sep()) + f
+    for v in (w, h, maxval):
+        out += sep() + number(v)
     out += draw(st.sampled_from(WHITESPACE + [b"#c\n"]))
     channels = 1 if magic in (b"P5", b"P2") else 3
     n = min(w * h, 64) * channels
     top = max(min(maxval, 65535), 1)
-    samples = draw(st.lists(st.one_of(st.integers(0, top), st.just(top + 1)), min_size=n, max_size=n))
+    over = draw(st.integers(0, 9)) == 9            # now and then one sample above maxval
+    samples = draw(st.lists(st.integers(0, top), min_size=n, max_size=n))
+    if over and samples:
+        samples[-1] = top + 1
     if magic in (b"P3", b"P2"):
         out += b" ".join(str(v).encode() for v in samples) + draw(st.sampled_from([b"\n", b"", b" "]))
     else:
         width = 2 if maxval > 255 else 1
         out += b"".join(min(v, 256 ** width - 1).to_bytes(width, "big") for v in samples)
-    edit = draw(st.sampled_from(["none", "none", "truncate", "flip", "insert", "append"]))
+    edit = draw(st.sampled_from(["none", "none", "none", "truncate", "flip", "insert", "append"]))
     if edit == "truncate" and out:
         out = out[:draw(st.integers(0, len(out) - 1))]
     elif edit == "flip" and out:
@@ -219,6 +228,213 @@ def ppm_args(draw, nonfinite: bool = False) -> dict[str, Any]:
     return {"data": text}
 
 
+# --- images, textures, uv --------------------------------------------------------------
+
+@st.composite
+def images(draw, valid_only: bool = False) -> dict[str, Any]:
+    """Small images, mostly valid (every channel count and a range of maxvals), now and then
+    malformed: a sample above maxval, a wrong pixel count, a bad maxval or channel count."""
+    w = draw(st.integers(1, 5) if valid_only or draw(st.integers(0, 9)) < 9 else st.just(0))
+    h = draw(st.integers(1, 4) if valid_only or draw(st.integers(0, 9)) < 9 else st.just(0))
+    channels = draw(st.sampled_from([1, 3]))
+    maxval = draw(st.sampled_from([1, 15, 255, 255, 256, 65535]))
+    pixels = draw(st.lists(st.one_of(st.integers(0, maxval), st.sampled_from([0, maxval])),
+                           min_size=w * h * channels, max_size=w * h * channels))
+    img = {"width": w, "height": h, "channels": channels, "maxval": maxval, "pixels": pixels}
+    if not valid_only and draw(st.integers(0, 9)) == 9:
+        flaw = draw(st.sampled_from(["sample", "count", "maxval", "channels"]))
+        if flaw == "sample" and pixels:
+            img["pixels"] = pixels[:-1] + [maxval + 1]
+        elif flaw == "count":
+            img["pixels"] = pixels + [0]
+        elif flaw == "maxval":
+            img["maxval"] = draw(st.sampled_from([0, 65536, -1]))
+        else:
+            img["channels"] = draw(st.sampled_from([2, 4, 0]))
+    return img
+
+
+def index_near(n: int) -> st.SearchStrategy[int]:
+    """Indices of [0, n) mostly, and around it: on both ends, one past, the int64 extremes."""
+    inside = st.integers(0, n - 1) if n > 0 else st.just(0)
+    return st.one_of(inside, inside, inside, st.integers(-2, n + 1),
+                     st.sampled_from([-(2**63), 2**63 - 1, INT32_MIN, INT32_MAX]))
+
+
+@st.composite
+def sample_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    img = draw(images())
+    return {"image": img, "h": draw(index_near(img["width"])), "v": draw(index_near(img["height"])),
+            "full_factor": draw(st.one_of(st.sampled_from([0.0, -0.0, 0.5, 1.0, 2.0, -1.0]), doubles(nonfinite)))}
+
+
+@st.composite
+def image_gradient_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    img = draw(images())
+    return {"image": img, "u": draw(index_near(img["width"])), "v": draw(index_near(img["height"])),
+            "scale": draw(st.one_of(st.sampled_from([1.0, -1.0, 0.0, 0.5, 1e300]), doubles(nonfinite))),
+            "edge": draw(st.sampled_from(["clamp", "wrap", "mirror"]))}
+
+
+def periodic_doubles(periods: list[float], nonfinite: bool = False) -> st.SearchStrategy[Any]:
+    """Values on the period boundaries (k * p, k * p / 2, one or two ulps either side), the
+    int32 limits, and ordinary doubles."""
+    edges = st.builds(lambda k, p, half: k * p / (2.0 if half else 1.0),
+                      st.integers(-6, 6), st.sampled_from(periods), st.booleans()).flatmap(nudge)
+    limits = st.sampled_from([float(INT32_MIN), float(INT32_MAX), INT32_MIN - 1.0, INT32_MAX + 1.0,
+                              INT32_MIN - 0.5, INT32_MAX + 0.5]).flatmap(nudge)
+    return st.one_of(edges, edges, limits, doubles(nonfinite, magnitude=1e3))
+
+
+def modes() -> st.SearchStrategy[str]:
+    return st.sampled_from(["lecture", "periodic", "lecture", "periodic", "seamless"])
+
+
+def dims() -> st.SearchStrategy[int]:
+    return st.one_of(st.integers(1, 100), st.sampled_from([0, -1, 1, 2, 50, INT32_MAX, INT32_MAX + 1]))
+
+
+@st.composite
+def stripes_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    return {"x": draw(periodic_doubles([50.0], nonfinite)), "mode": draw(modes())}
+
+
+@st.composite
+def checks_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    return {"x": draw(periodic_doubles([50.0], nonfinite)), "y": draw(periodic_doubles([50.0], nonfinite)),
+            "mode": draw(modes())}
+
+
+@st.composite
+def tile_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    w, h = draw(dims()), draw(dims())
+    per = [float(max(w, 1)), float(max(h, 1))]
+    return {"x": draw(periodic_doubles(per, nonfinite)), "y": draw(periodic_doubles(per, nonfinite)),
+            "width": w, "height": h, "mode": draw(modes())}
+
+
+@st.composite
+def stretch_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    region = draw(windows(nonfinite))
+    p = draw(near_window(region, nonfinite))
+    return {"x": p[0], "y": p[1], "region": region, "width": draw(dims()), "height": draw(dims())}
+
+
+def vectors3(nonfinite: bool = False, magnitude: float = 1e3) -> st.SearchStrategy[list[Any]]:
+    axis = st.sampled_from([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0],
+                            [0.0, -0.0, 1.0], [0.0, 0.0, 0.0], [1.0, 1.0, 1.0]])
+    small = st.lists(st.integers(-8, 8).map(float), min_size=3, max_size=3)
+    return st.one_of(axis, small, st.lists(doubles(nonfinite, magnitude), min_size=3, max_size=3))
+
+
+@st.composite
+def plane_basis_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    n = draw(vectors3(nonfinite))
+    p0 = draw(vectors3(nonfinite))
+    style = draw(st.sampled_from(["any", "same", "along-n", "near-parallel"]))
+    if style == "same":
+        p1 = list(p0)
+    elif style == "along-n" and all(isinstance(v, float) for v in n + p0):
+        k = draw(st.sampled_from([1.0, -2.0, 0.5]))
+        p1 = [p0[i] + k * n[i] for i in range(3)]
+    elif style == "near-parallel" and all(isinstance(v, float) for v in n + p0):
+        eps = draw(st.sampled_from([1e-5, 1e-6, 1e-7, 1e-9]))
+        p1 = [p0[0] + n[0] + eps, p0[1] + n[1], p0[2] + n[2]]
+    else:
+        p1 = draw(vectors3(nonfinite))
+    return {"n": n, "p0": p0, "p1": p1}
+
+
+ORTHONORMAL_PAIRS = [([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]), ([0.0, 0.0, 1.0], [1.0, 0.0, 0.0]),
+                     ([0.6, 0.8, 0.0], [-0.8, 0.6, 0.0]), ([0.0, 0.6, -0.8], [0.0, 0.8, 0.6]),
+                     ([1.0, 0.0, 0.0], [0.0, -0.0, -1.0])]
+
+
+@st.composite
+def plane_coords_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    u, v = draw(st.sampled_from(ORTHONORMAL_PAIRS))
+    if draw(st.integers(0, 5)) == 0:
+        u, v = draw(vectors3(nonfinite)), draw(vectors3(nonfinite))    # not orthonormal: degenerate
+    p0 = draw(vectors3(nonfinite))
+    a, b = draw(doubles(nonfinite, 1e3)), draw(doubles(nonfinite, 1e3))
+    if all(isinstance(x, float) for x in [a, b, *p0, *u, *v]) and draw(st.booleans()):
+        p = [p0[i] + a * u[i] + b * v[i] for i in range(3)]              # on the plane
+    else:
+        p = draw(vectors3(nonfinite))
+    return {"p": p, "p0": p0, "u": u, "v": v}
+
+
+@st.composite
+def triangle_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    a, b, c = (draw(vectors3(nonfinite)) for _ in range(3))
+    if draw(st.integers(0, 6)) == 0 and all(isinstance(x, float) for x in a + b):
+        c = [a[i] + 2.0 * (b[i] - a[i]) for i in range(3)]               # collinear: zero area
+    weights = st.sampled_from([(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (0.5, 0.5, 0.0),
+                               (0.0, 0.5, 0.5), (0.25, 0.25, 0.5), (1.5, -0.5, 0.0), (-0.25, 0.5, 0.75)])
+    if all(isinstance(x, float) for x in a + b + c) and draw(st.integers(0, 3)):
+        wa, wb, wc = draw(weights)
+        p = [wa * a[i] + wb * b[i] + wc * c[i] for i in range(3)]
+    else:
+        p = draw(vectors3(nonfinite))
+    uvs = st.lists(st.sampled_from([0.0, 1.0, 0.5, -0.0]), min_size=2, max_size=2)
+    return {"a": a, "b": b, "c": c, "p": p, "ta": draw(uvs), "tb": draw(uvs), "tc": draw(uvs)}
+
+
+SPHERE_DIRECTIONS = [(0.0, 1.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0), (-0.0, 0.0, -1.0),
+                     (1.0, 0.0, 0.0), (-1.0, 0.0, 0.0), (1.0, 0.0, -0.0), (0.6, 0.0, -0.8), (0.0, 0.6, 0.8),
+                     (0.48, 0.6, 0.64), (-0.48, -0.6, -0.64)]
+
+
+@st.composite
+def sphere_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    center = draw(st.one_of(st.just([0.0, 0.0, 0.0]), st.lists(st.integers(-10, 10).map(float), min_size=3,
+                                                                max_size=3)))
+    radius = draw(st.sampled_from([1.0, 2.0, 280.0, 0.5, 0.0, -1.0]))
+    d = draw(st.one_of(st.sampled_from(SPHERE_DIRECTIONS),
+                       st.tuples(*[st.floats(-1, 1, allow_nan=False)] * 3)
+                       .filter(lambda t: 0.5 < t[0] ** 2 + t[1] ** 2 + t[2] ** 2)
+                       .map(lambda t: tuple(c / math.sqrt(t[0] ** 2 + t[1] ** 2 + t[2] ** 2) for c in t))))
+    point = [center[i] + radius * d[i] for i in range(3)]
+    if draw(st.integers(0, 7)) == 0:
+        point[draw(st.integers(0, 2))] += draw(st.sampled_from([1e-3, 1e-12, -1e-7]))   # off the sphere
+    return {"center": center, "radius": radius, "point": point,
+            "width": draw(st.one_of(st.integers(1, 640), st.sampled_from([0, 1, 2]))),
+            "height": draw(st.one_of(st.integers(1, 480), st.sampled_from([0, 1, 2]))),
+            "variant": draw(st.sampled_from(["lecture", "atan2", "lecture", "atan2", "mercator"]))}
+
+
+# --- bump ---------------------------------------------------------------------------------
+
+PATTERNS = ["dimples", "spheres", "horizontal_wave", "vertical_wave", "ripple", "ripples", "mesh", "waffle",
+            "squares", "dots_and_dimples"]
+
+
+@st.composite
+def pattern_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    coord = periodic_doubles([30.0, 32.0, 16.0, 64.0], nonfinite)
+    return {"name": draw(st.sampled_from(PATTERNS + ["bumps"])), "uu": draw(coord), "vv": draw(coord)}
+
+
+@st.composite
+def frame_args(draw, nonfinite: bool = False) -> dict[str, Any]:
+    surface = draw(st.sampled_from(["plane", "sphere", "parabola", "cone", "wave", "torus"]))
+    params: dict[str, Any] = {}
+    r = 280.0
+    if draw(st.integers(0, 3)) == 0:
+        r = draw(st.sampled_from([1.0, 2.0 ** -60, 2.0 ** 60, 100.0, 2.0 ** -61, 0.0]))
+        params = {"radius": r, "height": draw(st.sampled_from([140.0, -140.0, 0.0, 1.0])),
+                  "amplitude": draw(st.sampled_from([20.0, -20.0, 0.0])),
+                  "wavelength": draw(st.sampled_from([128.0, 1.0, 2.0 ** -60]))}
+    if r <= 0 or not math.isfinite(r):
+        r = 1.0
+    rim = st.floats(0, 2 * math.pi, allow_nan=False).map(lambda a: (r * math.cos(a), r * math.sin(a)))
+    special = st.sampled_from([(0.0, r), (0.0, -r), (r, 0.0), (-r, 0.0), (0.0, 0.0), (-0.0, 0.0), (5e-324, r)])
+    xy = draw(st.one_of(special, rim, st.tuples(st.floats(-1.2 * r, 1.2 * r, allow_nan=False),
+                                                 st.floats(-1.2 * r, 1.2 * r, allow_nan=False)),
+                        st.tuples(doubles(nonfinite), doubles(nonfinite))))
+    return {"surface": surface, "x": xy[0], "y": xy[1], "params": params}
+
+
 # --- generic, from the catalogue -----------------------------------------------------
 
 def from_type(node: dict[str, Any], nonfinite: bool = False) -> st.SearchStrategy[Any]:
@@ -238,6 +454,8 @@ def from_type(node: dict[str, Any], nonfinite: bool = False) -> st.SearchStrateg
         return st.lists(doubles(nonfinite, magnitude=1e3), min_size=3, max_size=3)
     if t == "window":
         return windows(nonfinite)
+    if t == "image":
+        return images()
     if t == "object":
         return st.fixed_dictionaries({k: from_type(v, nonfinite) for k, v in node.get("fields", {}).items()})
     if t == "array":
@@ -254,6 +472,18 @@ OP_STRATEGIES: dict[str, Callable[[bool], st.SearchStrategy[dict[str, Any]]]] = 
     "clip.liang_barsky": segment_args,
     "clip.window_to_viewport": viewport_args,
     "ppm.decode": ppm_args,
+    "texture.stripes": stripes_args,
+    "texture.checks": checks_args,
+    "texture.tile": tile_args,
+    "texture.stretch": stretch_args,
+    "texture.sample": sample_args,
+    "uv.plane_basis": plane_basis_args,
+    "uv.plane_coords": plane_coords_args,
+    "uv.triangle": triangle_args,
+    "uv.sphere": sphere_args,
+    "bump.pattern": pattern_args,
+    "bump.frame": frame_args,
+    "bump.image_gradient": image_gradient_args,
 }
 
 
