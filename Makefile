@@ -201,3 +201,22 @@ test-report: venv report-deps
 	$(CGSPEC) report $(REPORT_DIR)/results.json -o $(REPORT_DIR)/report.html
 	cd $(HTML_TEST) && RESULTS=$(CURDIR)/$(REPORT_DIR)/results.json REPORT=$(CURDIR)/$(REPORT_DIR)/report.html \
 	  SCREENSHOT=$(CURDIR)/$(REPORT_DIR)/report.png node --test report.test.mjs
+
+# --- mutation score and benchmarks (issue 5) ----------------------------------------------
+# `make mutation`: cosmic-ray mutates impl-python's modules one change at a time (in a copy
+# under build/mutation/) and `python -m cgspec.mutation check` runs the vectors on each
+# mutant; prints the share killed and every survivor (MUTATION_MODULES to choose).
+# `make bench-fuzz`: protocol round-trip cost per call for each implementation and
+# differential examples per second, each as a ratio to a baseline measured in the same run.
+MUTATION_MODULES ?= clip.py
+.PHONY: mutation bench-fuzz
+
+$(VENV)/.mutation: requirements-mutation.txt | venv
+	$(VENV)/bin/pip install -q --disable-pip-version-check -r requirements-mutation.txt
+	touch $@
+
+mutation: venv $(VENV)/.mutation
+	$(PY) -m cgspec.mutation $(foreach m,$(MUTATION_MODULES),--module $(m)) --json build/mutation/results.json
+
+bench-fuzz: venv build
+	$(PY) -m cgspec.bench

@@ -1,0 +1,168 @@
+"""Mutation score of the vectors: how many deliberately wrong variants of the Python reference
+`cgspec run` catches (cosmic-ray, https://cosmic-ray.readthedocs.io).
+
+    python -m cgspec.mutation [--module clip.py]... [--op 'clip.*']...
+
+Each mutant is one small change to a module of impl-python/cgref (a flipped comparison, a
+changed constant, a swapped operator); it is killed when `cgspec run` over the vectors
+fails on it. The mutants are made in a copy of the package under build/mutation/, never in
+the working tree. Survivors are listed with their diff; those recorded as equivalent
+programs in runner/cgspec/mutation_equivalents.json (with the reason) are reported as such
+and left out of the score's denominator.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import subprocess
+import sys
+from collections import Counter
+from pathlib import Path
+
+from .paths import ROOT
+
+WORK = ROOT / "build" / "mutation"
+EQUIVALENTS = Path(__file__).with_name("mutation_equivalents.json")
+AREA_OPS = {"clip.py": "clip.*", "bump.py": "bump.*", "texture.py": "texture.*", "uv.py": "uv.*",
+            "ppm.py": "ppm.*", "vec3.py": "*", "numerics.py": "*"}
+
+
+def cosmic_ray(*args: str) -> subprocess.CompletedProcess:
+    exe = Path(sys.executable).with_name("cosmic-ray")
+    return subprocess.run([str(exe), *args], cwd=WORK, text=True, capture_output=True)
+
+
+def prepare(module: str, ops: list[str], timeout: float) -> tuple[Path, Path]:
+    tree = WORK / "tree"
+    if tree.exists():
+        shutil.rmtree(tree)
+    shutil.copytree(ROOT / "impl-python" / "cgref", tree / "cgref",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    op_args = " ".join(f"--op '{g}'" for g in ops)
+    command = f"{sys.executable} -m cgspec.mutation check --tree {tree} {op_args}"
+    config = WORK / f"{Path(module).stem}.toml"
+    config.write_text(
+        "[cosmic-ray]\n"
+        f"module-path = \"{tree / 'cgref' / module}\"\n"
+        f"timeout = {timeout}\n"
+        "excluded-modules = []\n"
+        f"test-command = {json.dumps(command)}\n"
+        "[cosmic-ray.distributor]\nname = \"local\"\n")
+    return config, WORK / f"{Path(module).stem}.sqlite"
+
+
+def load_equivalents() -> list[dict]:
+    return json.loads(EQUIVALENTS.read_text()) if EQUIVALENTS.exists() else []
+
+
+def is_equivalent(eq: list[dict], module: str, diff: str) -> str | None:
+    for e in eq:
+        if e["module"] == module and all(line in diff for line in e["diff_contains"]):
+            return e["reason"]
+    return None
+
+
+def run_module(module: str, ops: list[str], timeout: float) -> dict:
+    config, session = prepare(module, ops, timeout)
+    if session.exists():
+        session.unlink()
+    for step in (("init", str(config), str(session)), ("baseline", str(config)),
+                 ("exec", str(config), str(session))):
+        p = cosmic_ray(*step)
+        if p.returncode != 0:
+            raise SystemExit(f"cosmic-ray {step[0]} failed:\n{p.stdout}\n{p.stderr}")
+    dump = cosmic_ray("dump", str(session)).stdout.splitlines()
+    eq = load_equivalents()
+    counts: Counter = Counter()
+    survivors = []
+    for line in dump:
+        item, result = json.loads(line)
+        if result is None:
+            counts["not run"] += 1
+            continue
+        outcome = result.get("test_outcome") or result.get("worker_outcome")
+        if outcome == "survived":
+            diff = result.get("diff") or ""
+            why = is_equivalent(eq, module, diff)
+            counts["equivalent" if why else "survived"] += 1
+            m = item["mutations"][0]
+            survivors.append({"operator": m["operator_name"], "line": m["start_pos"][0],
+                              "equivalent": why, "diff": diff})
+        else:
+            counts[outcome] += 1
+    return {"module": module, "counts": dict(counts), "survivors": survivors}
+
+
+def check(tree: str, ops: list[str]) -> int:
+    """The test command of one mutant: the vectors through the protocol, stopping at the first
+    case that does not pass (exit 1), so most mutants are judged in a fraction of a second."""
+    import fnmatch
+    import os
+
+    from .cases import case_files, load_cases
+    from .catalogue import catalogue
+    from .client import Client
+    from .run import Implementation, Settings, judge
+
+    env = dict(os.environ, PYTHONPATH=tree)
+    impl = Implementation("mutant", [sys.executable, "-m", "cgref.driver"], env=env)
+    cat = catalogue()
+    cases = [c for c in load_cases(case_files()) if any(fnmatch.fnmatchcase(c.op, g) for g in ops)]
+    with Client(impl, Settings(timeout=2.0, start_timeout=10.0)) as client:
+        for case in cases:
+            a = client.call(case.op, case.args)
+            if a.kind in ("crash", "timeout", "protocol-error"):
+                print(f"{case.id}: {a.kind}")
+                return 1
+            reply = ({"type": "result", "value": a.value} if a.kind == "result" else
+                     {"type": "error", "code": a.code, "detail": a.detail} if a.kind == "error" else
+                     {"type": "unsupported"})
+            outcome, _, _ = judge(case, reply, "strict", cat)
+            if outcome != "pass":
+                print(f"{case.id}: {outcome}")
+                return 1
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    if argv is None:
+        argv = sys.argv[1:]
+    if argv[:1] == ["check"]:
+        sub = argparse.ArgumentParser(prog="python -m cgspec.mutation check")
+        sub.add_argument("--tree", required=True)
+        sub.add_argument("--op", action="append", default=[])
+        b = sub.parse_args(argv[1:])
+        return check(b.tree, b.op or ["*"])
+    ap = argparse.ArgumentParser(prog="python -m cgspec.mutation", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--module", action="append", default=[], help="module of impl-python/cgref (default clip.py)")
+    ap.add_argument("--op", action="append", default=[], help="op globs to run (default: the module's area)")
+    ap.add_argument("--timeout", type=float, default=60.0, help="seconds per mutant")
+    ap.add_argument("--json", metavar="FILE", help="also write the results here")
+    a = ap.parse_args(argv)
+    WORK.mkdir(parents=True, exist_ok=True)
+    results = []
+    for module in a.module or ["clip.py"]:
+        ops = a.op or [AREA_OPS.get(module, "*")]
+        r = run_module(module, ops, a.timeout)
+        results.append(r)
+        c = Counter(r["counts"])
+        judged = c["killed"] + c["survived"]
+        print(f"{module}: {c['killed']} killed, {c['survived']} survived, {c['equivalent']} equivalent, "
+              f"{c['incompetent']} incompetent (did not run) of {sum(c.values())} mutants; "
+              f"score {100.0 * c['killed'] / judged if judged else 0.0:.1f}% "
+              f"(killed / (killed + non-equivalent survivors))")
+        for s in r["survivors"]:
+            tag = f"equivalent: {s['equivalent']}" if s["equivalent"] else "SURVIVED"
+            print(f"  line {s['line']} {s['operator']} — {tag}")
+            for d in s["diff"].splitlines():
+                if d.startswith(("+", "-")) and not d.startswith(("+++", "---")):
+                    print(f"      {d}")
+    if a.json:
+        Path(a.json).write_text(json.dumps(results, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
