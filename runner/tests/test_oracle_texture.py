@@ -31,37 +31,37 @@ anyf = st.floats()
 @settings(max_examples=2000)
 @given(anyf, anyf)
 def test_emulated_ops_match_hardware(a, b):
-    assert same_bits(O.F.add(a, b), a + b)
-    assert same_bits(O.F.sub(a, b), a - b)
-    assert same_bits(O.F.mul(a, b), a * b)
+    assert same_bits(O.fadd(a, b), a + b)
+    assert same_bits(O.fsub(a, b), a - b)
+    assert same_bits(O.fmul(a, b), a * b)
     if b != 0 or math.isnan(b):
-        assert same_bits(O.F.div(a, b), a / b)
+        assert same_bits(O.fdiv(a, b), a / b)
     else:
-        assert math.isnan(O.F.div(a, b)) if (a == 0 or math.isnan(a)) else math.isinf(O.F.div(a, b))
+        assert math.isnan(O.fdiv(a, b)) if (a == 0 or math.isnan(a)) else math.isinf(O.fdiv(a, b))
 
 
 @settings(max_examples=2000)
 @given(st.floats(min_value=0.0, allow_infinity=True, allow_nan=False))
 def test_emulated_sqrt_matches_hardware(a):
-    assert same_bits(O.F.sqrt(a), math.sqrt(a))
+    assert same_bits(O.fsqrt(a), math.sqrt(a))
 
 
 def test_sqrt_ties_and_subnormals():
     for x in (5e-324, 1e-320, 2.0, 1.0000000000000002, 4.0, 1.7976931348623157e308):
-        assert O.F.sqrt(x) == math.sqrt(x)
+        assert O.fsqrt(x) == math.sqrt(x)
     r = random.Random(7)
     for _ in range(2000):
         x = r.random() * 2.0 ** r.randint(-1074, 1023)
         if x > 0:
-            assert O.F.sqrt(x) == math.sqrt(x)
+            assert O.fsqrt(x) == math.sqrt(x)
 
 
 def test_signed_zero_rules():
-    assert same_bits(O.F.sub(-0.0, 0.0), -0.0)
-    assert same_bits(O.F.sub(0.0, 0.0), 0.0)
-    assert same_bits(O.F.add(-0.0, -0.0), -0.0)
-    assert same_bits(O.F.mul(-1.0, 0.0), -0.0)
-    assert same_bits(O.F.div(0.0, -3.0), -0.0)
+    assert same_bits(O.fsub(-0.0, 0.0), -0.0)
+    assert same_bits(O.fsub(0.0, 0.0), 0.0)
+    assert same_bits(O.fadd(-0.0, -0.0), -0.0)
+    assert same_bits(O.fmul(-1.0, 0.0), -0.0)
+    assert same_bits(O.fdiv(0.0, -3.0), -0.0)
 
 
 @given(st.integers(-2**31, 2**31 - 1), st.integers(1, 2**31 - 1))

@@ -149,11 +149,11 @@ def _checks_235(x, y, mode):
 
 def _stretch_mul_first(x, y, region, width, height):
     xmin, ymin, xmax, ymax = region
-    rw, rh = O.F.sub(xmax, xmin), O.F.sub(ymax, ymin)
+    rw, rh = O.fsub(xmax, xmin), O.fsub(ymax, ymin)
     if rw == 0 or rh == 0:
         raise O.SpecError("degenerate")
-    tx = O.F.div(O.F.mul(O.F.sub(x, xmin), float(width)), rw)
-    ty = O.F.div(O.F.mul(O.F.sub(ymax, y), float(height)), rh)
+    tx = O.fdiv(O.fmul(O.fsub(x, xmin), float(width)), rw)
+    ty = O.fdiv(O.fmul(O.fsub(ymax, y), float(height)), rh)
     if not O.all_finite(tx, ty):
         raise O.SpecError("out_of_range")
     return [O._stretch_cell(tx, width), O._stretch_cell(ty, height)]
@@ -175,7 +175,7 @@ def _sample_255(img, h, v, f):
         raise O.SpecError("out_of_range")
     base = (v * w + h) * ch
     s = px[base:base + 3] if ch == 3 else [px[base]] * 3
-    return [O._clip01(O.F.mul(f, O.F.div(float(x), 255.0))) for x in s]
+    return [O._clip01(O.fmul(f, O.fdiv(float(x), 255.0))) for x in s]
 
 
 def _clip_keeps_negative_zero(r):
@@ -185,7 +185,7 @@ def _clip_keeps_negative_zero(r):
 def _basis_no_projection(n, p0, p1):
     out = op_plane_basis(n, p0, p1)
     d = O.vsub(p1, p0)
-    u = O.vdiv(d, O.F.sqrt(O.vdot(d, d)))
+    u = O.vdiv(d, O.fsqrt(O.vdot(d, d)))
     return dict(out, u=list(u), v=list(O.vcross(out["n"], u)))
 
 
@@ -202,7 +202,7 @@ def _triangle_strict_inside(*args):
 def _triangle_alpha_first_sum(a, b, c, p, ta, tb, tc):
     r = op_triangle(a, b, c, p, ta, tb, tc)
     beta, gamma = r["bary"][1], r["bary"][2]
-    alpha = O.F.sub(1.0, O.F.add(beta, gamma))
+    alpha = O.fsub(1.0, O.fadd(beta, gamma))
     return dict(r, bary=[alpha, beta, gamma], inside=alpha >= 0 and beta >= 0 and gamma >= 0)
 
 

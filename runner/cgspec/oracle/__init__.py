@@ -11,6 +11,15 @@ from __future__ import annotations
 import importlib
 from typing import Any, Optional
 
+class SpecError(Exception):
+    """An error reply the spec requires; `code` is one of spec/numerics.md#errors."""
+
+    def __init__(self, code: str, message: str = ""):
+        super().__init__(f"{code}: {message}")
+        self.code = code
+        self.message = message
+
+
 AREA_MODULES = {"clip": "clip", "bump": "bump", "texture": "texture", "uv": "texture", "ppm": "ppm"}
 
 

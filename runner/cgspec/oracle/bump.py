@@ -22,10 +22,14 @@ from __future__ import annotations
 
 import math
 from fractions import Fraction
-from math import isqrt
 from typing import Any, Callable
 
 import mpmath
+
+from . import SpecError
+from .binary64 import (fabs as f_abs, fadd as f_add, fdiv as f_div, fmod as f_fmod, fmul as f_mul,
+                       fneg as f_neg, from_int as f_of_int, fsqrt as f_sqrt, fsub as f_sub, isfinite as finite,
+                       round_fraction as rn, signed_inf as _inf, signed_zero as _zero)
 
 ORACLE_FRACTIONS = "cgspec.oracle.bump (fractions)"
 ORACLE_MPMATH = "cgspec.oracle.bump (mpmath)"
@@ -34,145 +38,9 @@ INF = float("inf")
 NAN = float("nan")
 
 
-class SpecError(Exception):
-    def __init__(self, code: str, message: str = ""):
-        super().__init__(f"{code}: {message}")
-        self.code = code
-
-
 # =======================================================================================
 # IEEE binary64 emulation
 # =======================================================================================
-
-def signbit(x: float) -> bool:
-    return math.copysign(1.0, x) < 0
-
-
-def _zero(neg: bool) -> float:
-    return -0.0 if neg else 0.0
-
-
-def _inf(neg: bool) -> float:
-    return -INF if neg else INF
-
-
-def finite(x: float) -> bool:
-    return not (math.isnan(x) or math.isinf(x))
-
-
-def rn(q: Fraction) -> float:
-    """The double nearest to the rational q (ties to even); +-inf beyond the range.
-
-    int/int true division in CPython is correctly rounded, subnormals included, and
-    raises OverflowError exactly when the rounded value is infinite."""
-    if q == 0:
-        return 0.0
-    neg = q < 0
-    try:
-        v = q.numerator / q.denominator
-    except OverflowError:
-        return _inf(neg)
-    return _zero(neg) if v == 0 else v
-
-
-def _signed(mag: float, neg: bool) -> float:
-    return math.copysign(mag, -1.0 if neg else 1.0)
-
-
-def f_neg(a: float) -> float:
-    """IEEE negation flips the sign bit, zeros included; it never rounds."""
-    return -a
-
-
-def f_add(a: float, b: float) -> float:
-    if not (finite(a) and finite(b)):
-        if math.isnan(a) or math.isnan(b):
-            return NAN
-        if math.isinf(a) and math.isinf(b) and signbit(a) != signbit(b):
-            return NAN
-        return a if math.isinf(a) else b
-    s = Fraction(a) + Fraction(b)
-    if s == 0:       # exact zero sum: +0 in round-to-nearest unless both addends are -0
-        return -0.0 if (signbit(a) and signbit(b) and a == 0 and b == 0) else 0.0
-    return rn(s)
-
-
-def f_sub(a: float, b: float) -> float:
-    return f_add(a, f_neg(b))
-
-
-def f_mul(a: float, b: float) -> float:
-    if math.isnan(a) or math.isnan(b):
-        return NAN
-    neg = signbit(a) != signbit(b)
-    if math.isinf(a) or math.isinf(b):
-        return NAN if (a == 0 or b == 0) else _inf(neg)
-    if a == 0 or b == 0:
-        return _zero(neg)
-    return _signed(rn(abs(Fraction(a) * Fraction(b))), neg)
-
-
-def f_div(a: float, b: float) -> float:
-    if math.isnan(a) or math.isnan(b):
-        return NAN
-    neg = signbit(a) != signbit(b)
-    if math.isinf(a):
-        return NAN if math.isinf(b) else _inf(neg)
-    if math.isinf(b):
-        return _zero(neg)
-    if b == 0:
-        return NAN if a == 0 else _inf(neg)
-    if a == 0:
-        return _zero(neg)
-    return _signed(rn(abs(Fraction(a) / Fraction(b))), neg)
-
-
-def f_sqrt(a: float) -> float:
-    """Correctly rounded square root: an exact integer root with 64 guard bits, then one
-    rounding of a point strictly inside the same grid cell (a root of a double is never
-    halfway between two doubles, and the grid is finer than any rounding boundary)."""
-    if math.isnan(a) or a < 0:
-        return NAN
-    if a == 0 or math.isinf(a):
-        return a                                     # sqrt(-0) = -0
-    q = Fraction(a)
-    num, den = q.numerator, q.denominator            # den is a power of two
-    e = -(den.bit_length() - 1)
-    mant = num
-    if e % 2:
-        mant *= 2
-        e -= 1
-    big = mant << 128                                # 4^64 more: 64 guard bits of root
-    r = isqrt(big)
-    scale = Fraction(2) ** (e // 2 - 64)
-    if r * r == big:
-        return rn(r * scale)
-    return rn((Fraction(2 * r + 1, 2)) * scale)
-
-
-def f_fmod(a: float, b: float) -> float:
-    """C's fmod: a - trunc(a/b)*b, exact (always representable); the sign of a."""
-    if not (finite(a) and finite(b)) or b == 0:
-        return NAN
-    qa, qb = Fraction(a), Fraction(b)
-    k = math.trunc(qa / qb)
-    r = qa - k * qb
-    if r == 0:
-        return _zero(signbit(a))
-    v = rn(r)
-    assert Fraction(v) == r
-    return v
-
-
-def f_abs(a: float) -> float:
-    return math.copysign(a, 1.0)
-
-
-def f_of_int(i: int) -> float:
-    v = rn(Fraction(i))
-    assert Fraction(v) == i
-    return v
-
 
 # vectors in the spec's pinned order ----------------------------------------------------
 

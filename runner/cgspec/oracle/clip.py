@@ -45,6 +45,9 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Optional
 
+from . import SpecError
+from .binary64 import fadd, fdiv, fmul, fneg, fsub, isfinite, round_fraction
+
 ORACLE_NAME = "cgspec.oracle.clip (fractions.Fraction)"
 
 TOP, BOTTOM, RIGHT, LEFT = 8, 4, 2, 1
@@ -54,115 +57,6 @@ LB_ORDER = ("left", "right", "bottom", "top")
 
 NAN = float("nan")
 INF = float("inf")
-
-
-class SpecError(Exception):
-    """An error reply the spec requires: code is one of spec/numerics.md#errors."""
-
-    def __init__(self, code: str, message: str = ""):
-        super().__init__(f"{code}: {message}")
-        self.code = code
-        self.message = message
-
-
-# ---------------------------------------------------------------------------------------
-# IEEE binary64 emulation: exact rational arithmetic, one correctly rounded conversion.
-# ---------------------------------------------------------------------------------------
-
-def signbit(x: float) -> bool:
-    return math.copysign(1.0, x) < 0
-
-
-def _signed_zero(negative: bool) -> float:
-    return -0.0 if negative else 0.0
-
-
-def _signed_inf(negative: bool) -> float:
-    return -INF if negative else INF
-
-
-def round_fraction(r: Fraction) -> float:
-    """The binary64 nearest to r (ties to even), +-inf on overflow.
-
-    `float(Fraction)` is int/int true division, which CPython rounds correctly (also
-    into the subnormal range); it raises OverflowError where the rounded value would be
-    infinite. A nonzero r that rounds to zero keeps its sign (underflow)."""
-    if r == 0:
-        return 0.0
-    neg = r < 0
-    try:
-        v = float(r)
-    except OverflowError:
-        return _signed_inf(neg)
-    if v == 0:
-        return _signed_zero(neg)
-    return v
-
-
-def fneg(a: float) -> float:
-    """IEEE negation: flips the sign bit (of zeros too); exact."""
-    if math.isnan(a):
-        return NAN
-    if a == 0:
-        return _signed_zero(not signbit(a))
-    if math.isinf(a):
-        return _signed_inf(a > 0)
-    return round_fraction(-Fraction(a))
-
-
-def fadd(a: float, b: float) -> float:
-    if math.isnan(a) or math.isnan(b):
-        return NAN
-    if math.isinf(a) or math.isinf(b):
-        if math.isinf(a) and math.isinf(b) and signbit(a) != signbit(b):
-            return NAN                      # inf - inf
-        return a if math.isinf(a) else b
-    s = Fraction(a) + Fraction(b)
-    if s == 0:
-        # IEEE 754 section 6.3: an exact zero sum is +0 in round-to-nearest, except that
-        # (-0) + (-0) is -0. A nonzero sum of doubles never rounds to zero.
-        return -0.0 if (a == 0 and b == 0 and signbit(a) and signbit(b)) else 0.0
-    return round_fraction(s)
-
-
-def fsub(a: float, b: float) -> float:
-    return fadd(a, fneg(b))
-
-
-def fmul(a: float, b: float) -> float:
-    if math.isnan(a) or math.isnan(b):
-        return NAN
-    neg = signbit(a) != signbit(b)
-    if math.isinf(a) or math.isinf(b):
-        if a == 0 or b == 0:
-            return NAN                      # inf * 0
-        return _signed_inf(neg)
-    if a == 0 or b == 0:
-        return _signed_zero(neg)
-    return _with_sign(round_fraction(abs(Fraction(a) * Fraction(b))), neg)
-
-
-def fdiv(a: float, b: float) -> float:
-    if math.isnan(a) or math.isnan(b):
-        return NAN
-    neg = signbit(a) != signbit(b)
-    if math.isinf(a):
-        return NAN if math.isinf(b) else _signed_inf(neg)
-    if math.isinf(b):
-        return _signed_zero(neg)
-    if b == 0:
-        return NAN if a == 0 else _signed_inf(neg)
-    if a == 0:
-        return _signed_zero(neg)
-    return _with_sign(round_fraction(abs(Fraction(a) / Fraction(b))), neg)
-
-
-def _with_sign(mag: float, neg: bool) -> float:
-    return math.copysign(mag, -1.0 if neg else 1.0)
-
-
-def isfinite(x: float) -> bool:
-    return not (math.isnan(x) or math.isinf(x))
 
 
 # ---------------------------------------------------------------------------------------

@@ -25,11 +25,14 @@ arithmetic is never used to produce an expected value, only to compare and to in
 from __future__ import annotations
 
 import math
-import struct
 from fractions import Fraction
 from typing import Any, Callable
 
 import mpmath
+
+from . import SpecError
+from .binary64 import (fadd, fdiv, fmul, fsqrt, fsub, next_down, next_up, round_fraction as to_double,
+                       signed_inf as _inf, signed_zero as _zero)
 
 ORACLE_FRACTIONS = "cgspec.oracle.texture (fractions)"
 ORACLE_NUMPY = "cgspec.oracle.texture (numpy)"
@@ -52,14 +55,6 @@ PI_2 = float.fromhex("0x1.921fb54442d18p+0")
 TWO_PI = float.fromhex("0x1.921fb54442d18p+2")
 
 
-class SpecError(Exception):
-    """An error reply the spec requires; `code` is one of spec/numerics.md#errors."""
-
-    def __init__(self, code: str, message: str = ""):
-        super().__init__(f"{code}: {message}")
-        self.code = code
-
-
 def _inv(msg: str) -> SpecError:
     return SpecError("invalid_argument", msg)
 
@@ -76,150 +71,23 @@ def _deg(msg: str) -> SpecError:
 # IEEE binary64 by exact rationals, one rounding per operation
 # ---------------------------------------------------------------------------------------
 
-def neg_bit(x: float) -> bool:
-    return math.copysign(1.0, x) < 0
-
-
-def _zero(negative: bool) -> float:
-    return -0.0 if negative else 0.0
-
-
-def _inf(negative: bool) -> float:
-    return -INF if negative else INF
-
-
-def to_double(r: Fraction) -> float:
-    """Nearest binary64 to r, ties to even; +-inf on overflow; underflow keeps r's sign."""
-    if r == 0:
-        return 0.0
-    negative = r < 0
-    try:
-        x = r.numerator / r.denominator      # CPython's int/int true division is correctly rounded
-    except OverflowError:
-        return _inf(negative)
-    if x == 0:
-        return _zero(negative)
-    return x
-
-
-class F:
-    """The five correctly rounded operations, with IEEE special-value rules."""
-
-    @staticmethod
-    def add(a: float, b: float) -> float:
-        if math.isnan(a) or math.isnan(b):
-            return NAN
-        if math.isinf(a) or math.isinf(b):
-            if math.isinf(a) and math.isinf(b) and neg_bit(a) != neg_bit(b):
-                return NAN
-            return a if math.isinf(a) else b
-        r = Fraction(a) + Fraction(b)
-        if r == 0:
-            # IEEE 754 6.3: an exact zero sum is +0 in round-to-nearest, except (-0) + (-0).
-            return -0.0 if (a == 0 and b == 0 and neg_bit(a) and neg_bit(b)) else 0.0
-        return to_double(r)
-
-    @staticmethod
-    def neg(a: float) -> float:
-        return -a                           # a sign-bit flip: exact, also for zeros
-
-    @classmethod
-    def sub(cls, a: float, b: float) -> float:
-        return cls.add(a, cls.neg(b))
-
-    @staticmethod
-    def mul(a: float, b: float) -> float:
-        if math.isnan(a) or math.isnan(b):
-            return NAN
-        negative = neg_bit(a) != neg_bit(b)
-        if math.isinf(a) or math.isinf(b):
-            return NAN if (a == 0 or b == 0) else _inf(negative)
-        if a == 0 or b == 0:
-            return _zero(negative)
-        return math.copysign(to_double(abs(Fraction(a) * Fraction(b))), -1.0 if negative else 1.0)
-
-    @staticmethod
-    def div(a: float, b: float) -> float:
-        if math.isnan(a) or math.isnan(b):
-            return NAN
-        negative = neg_bit(a) != neg_bit(b)
-        if math.isinf(a):
-            return NAN if math.isinf(b) else _inf(negative)
-        if math.isinf(b):
-            return _zero(negative)
-        if b == 0:
-            return NAN if a == 0 else _inf(negative)
-        if a == 0:
-            return _zero(negative)
-        return math.copysign(to_double(abs(Fraction(a) / Fraction(b))), -1.0 if negative else 1.0)
-
-    @staticmethod
-    def sqrt(a: float) -> float:
-        if math.isnan(a) or a < 0:
-            return NAN
-        if a == 0 or math.isinf(a):
-            return a                        # sqrt(-0) = -0, sqrt(+inf) = +inf
-        return sqrt_rounded(Fraction(a))
-
-
-def _succ(x: float) -> float:
-    return math.nextafter(x, INF)
-
-
-def _pred(x: float) -> float:
-    return math.nextafter(x, -INF)
-
-
-def sqrt_rounded(q: Fraction) -> float:
-    """The double nearest sqrt(q) for a positive rational q, ties to even, decided by
-    comparing q with the exact squares of the midpoints between neighbouring doubles."""
-    n, d = q.numerator, q.denominator
-    e = 140 - (n.bit_length() - d.bit_length())      # q * 2^e has about 140 bits
-    e += e & 1                                        # even, so sqrt(2^e) is a power of 2
-    if e >= 0:
-        x = to_double(Fraction(math.isqrt((n << e) // d), 1 << (e // 2)))
-    else:
-        x = to_double(Fraction(math.isqrt(n // (d << -e)) << (-e // 2)))
-    for _ in range(8):                                # the start is within an ulp or two
-        hi = (Fraction(x) + Fraction(_succ(x))) / 2
-        lo = (Fraction(_pred(x)) + Fraction(x)) / 2
-        if hi * hi < q:
-            x = _succ(x)
-        elif lo * lo > q:
-            x = _pred(x)
-        else:
-            break
-    hi = (Fraction(x) + Fraction(_succ(x))) / 2
-    lo = (Fraction(_pred(x)) + Fraction(x)) / 2
-    assert lo * lo <= q <= hi * hi
-    if hi * hi == q:                                  # an exact tie: the even significand
-        return x if _even(x) else _succ(x)
-    if lo * lo == q:
-        return x if _even(x) else _pred(x)
-    return x
-
-
-def _even(x: float) -> bool:
-    return (struct.unpack("<q", struct.pack("<d", x))[0] & 1) == 0
-
-
 # 3-vectors in the pinned order of spec/texture.md#vec3
 def vsub(a, b):
-    return (F.sub(a[0], b[0]), F.sub(a[1], b[1]), F.sub(a[2], b[2]))
+    return (fsub(a[0], b[0]), fsub(a[1], b[1]), fsub(a[2], b[2]))
 
 
 def vdot(a, b):
-    return F.add(F.add(F.mul(a[0], b[0]), F.mul(a[1], b[1])), F.mul(a[2], b[2]))
+    return fadd(fadd(fmul(a[0], b[0]), fmul(a[1], b[1])), fmul(a[2], b[2]))
 
 
 def vcross(a, b):
-    return (F.sub(F.mul(a[1], b[2]), F.mul(a[2], b[1])),
-            F.sub(F.mul(a[2], b[0]), F.mul(a[0], b[2])),
-            F.sub(F.mul(a[0], b[1]), F.mul(a[1], b[0])))
+    return (fsub(fmul(a[1], b[2]), fmul(a[2], b[1])),
+            fsub(fmul(a[2], b[0]), fmul(a[0], b[2])),
+            fsub(fmul(a[0], b[1]), fmul(a[1], b[0])))
 
 
 def vdiv(a, s):
-    return (F.div(a[0], s), F.div(a[1], s), F.div(a[2], s))
+    return (fdiv(a[0], s), fdiv(a[1], s), fdiv(a[2], s))
 
 
 def all_finite(*xs: float) -> bool:
@@ -386,18 +254,18 @@ def _stretch_cell(t: float, n: int) -> int:
 
 def op_stretch(x, y, region, width, height) -> list[int]:
     xmin, ymin, xmax, ymax = region
-    rw = F.sub(xmax, xmin)
-    rh = F.sub(ymax, ymin)
+    rw = fsub(xmax, xmin)
+    rh = fsub(ymax, ymin)
     if not all_finite(rw, rh):
         raise _oor("region extent")
     if rw == 0 or rh == 0:
         raise _deg("flat region")
-    ox = F.sub(x, xmin)
-    oy = F.sub(ymax, y)
-    sx = F.div(ox, rw)
-    sy = F.div(oy, rh)
-    tx = F.mul(sx, to_double(Fraction(width)))
-    ty = F.mul(sy, to_double(Fraction(height)))
+    ox = fsub(x, xmin)
+    oy = fsub(ymax, y)
+    sx = fdiv(ox, rw)
+    sy = fdiv(oy, rh)
+    tx = fmul(sx, to_double(Fraction(width)))
+    ty = fmul(sy, to_double(Fraction(height)))
     if not all_finite(ox, oy, sx, sy, tx, ty):
         raise _oor("stretch intermediate")
     return [_stretch_cell(tx, width), _stretch_cell(ty, height)]
@@ -422,7 +290,7 @@ def op_sample(img: dict[str, Any], h: int, v: int, full_factor: float) -> list[f
     base = (v * w + h) * ch
     samples = px[base:base + 3] if ch == 3 else [px[base]] * 3
     m = to_double(Fraction(mx))
-    return [_clip01(F.mul(full_factor, F.div(to_double(Fraction(s)), m))) for s in samples]
+    return [_clip01(fmul(full_factor, fdiv(to_double(Fraction(s)), m))) for s in samples]
 
 
 def op_plane_basis(n, p0, p1) -> dict[str, list[float]]:
@@ -435,15 +303,15 @@ def op_plane_basis(n, p0, p1) -> dict[str, list[float]]:
         raise _deg("zero or subnormal normal")
     if dd < MIN_NORMAL:
         raise _deg("p1 = p0")
-    big_n = vdiv(n, F.sqrt(nn))
+    big_n = vdiv(n, fsqrt(nn))
     k = vdot(d, big_n)
-    w = tuple(F.sub(d[i], F.mul(k, big_n[i])) for i in range(3))
+    w = tuple(fsub(d[i], fmul(k, big_n[i])) for i in range(3))
     k2 = vdot(w, big_n)
-    w = tuple(F.sub(w[i], F.mul(k2, big_n[i])) for i in range(3))
+    w = tuple(fsub(w[i], fmul(k2, big_n[i])) for i in range(3))
     ww = vdot(w, w)
-    if ww <= F.mul(SIN2_MIN, dd) or ww < MIN_NORMAL:
+    if ww <= fmul(SIN2_MIN, dd) or ww < MIN_NORMAL:
         raise _deg("parallel")
-    u = vdiv(w, F.sqrt(ww))
+    u = vdiv(w, fsqrt(ww))
     v = vcross(big_n, u)
     return {"u": list(u), "v": list(v), "n": list(big_n)}
 
@@ -454,7 +322,7 @@ def op_plane_coords(p, p0, u, v) -> list[float]:
         raise _oor("p - p0")
     uu, vv, uv = vdot(u, u), vdot(v, v), vdot(u, v)
     # abs() is a sign-bit clear (exact); a NaN or infinite dot fails every <=.
-    if not (abs(F.sub(uu, 1.0)) <= ORTHO_TOL and abs(F.sub(vv, 1.0)) <= ORTHO_TOL
+    if not (abs(fsub(uu, 1.0)) <= ORTHO_TOL and abs(fsub(vv, 1.0)) <= ORTHO_TOL
             and abs(uv) <= ORTHO_TOL):
         raise _deg("not orthonormal")
     a = vdot(d, u)
@@ -468,18 +336,18 @@ def op_triangle(a, b, c, p, ta, tb, tc) -> dict[str, Any]:
     v0, v1, v2 = vsub(b, a), vsub(c, a), vsub(p, a)
     d00, d01, d11 = vdot(v0, v0), vdot(v0, v1), vdot(v1, v1)
     d20, d21 = vdot(v2, v0), vdot(v2, v1)
-    m = F.mul(d00, d11)
-    q = F.mul(d01, d01)
-    denom = F.sub(m, q)
+    m = fmul(d00, d11)
+    q = fmul(d01, d01)
+    denom = fsub(m, q)
     if not all_finite(*v0, *v1, *v2, d00, d01, d11, d20, d21, m, q, denom):
         raise _oor("overflow")
-    if denom <= F.mul(SIN2_MIN, m) or denom < MIN_NORMAL:
+    if denom <= fmul(SIN2_MIN, m) or denom < MIN_NORMAL:
         raise _deg("zero area")
-    beta = F.div(F.sub(F.mul(d11, d20), F.mul(d01, d21)), denom)
-    gamma = F.div(F.sub(F.mul(d00, d21), F.mul(d01, d20)), denom)
-    alpha = F.sub(F.sub(1.0, beta), gamma)
-    s = F.add(F.add(F.mul(alpha, ta[0]), F.mul(beta, tb[0])), F.mul(gamma, tc[0]))
-    t = F.add(F.add(F.mul(alpha, ta[1]), F.mul(beta, tb[1])), F.mul(gamma, tc[1]))
+    beta = fdiv(fsub(fmul(d11, d20), fmul(d01, d21)), denom)
+    gamma = fdiv(fsub(fmul(d00, d21), fmul(d01, d20)), denom)
+    alpha = fsub(fsub(1.0, beta), gamma)
+    s = fadd(fadd(fmul(alpha, ta[0]), fmul(beta, tb[0])), fmul(gamma, tc[0]))
+    t = fadd(fadd(fmul(alpha, ta[1]), fmul(beta, tb[1])), fmul(gamma, tc[1]))
     if not all_finite(alpha, beta, gamma, s, t):
         raise _oor("overflow")
     return {"bary": [alpha, beta, gamma], "uv": [s, t],
@@ -529,13 +397,13 @@ def _sphere_front(center, radius, point):
         raise _deg("radius")
     if s < MIN_NORMAL:
         raise _deg("subnormal squared distance")
-    dist = F.sqrt(s)
-    gap = F.sub(dist, radius)
-    if not abs(gap) <= F.mul(SPHERE_TOL, radius):
+    dist = fsqrt(s)
+    gap = fsub(dist, radius)
+    if not abs(gap) <= fmul(SPHERE_TOL, radius):
         raise _deg("off the sphere")
     if dx == 0:
         dx = 0.0
-    ratio = F.div(dy, radius)
+    ratio = fdiv(dy, radius)
     if ratio < -1.0:
         ratio = -1.0
     elif ratio > 1.0:
@@ -547,7 +415,7 @@ def _theta_kind(variant: str, dx: float, dz: float) -> tuple[str, Any]:
     """Which libm call gives theta, and its argument; or a pinned constant."""
     if variant == "lecture":
         if dz != 0:
-            return "atan", F.div(dx, dz)
+            return "atan", fdiv(dx, dz)
         if dx > 0:
             return "const", PI_2
         if dx < 0:
@@ -560,11 +428,11 @@ def _theta_kind(variant: str, dx: float, dz: float) -> tuple[str, Any]:
 
 def _sphere_back(variant: str, phi: float, theta: float, width: int, height: int) -> list[int]:
     W, H = to_double(Fraction(width)), to_double(Fraction(height))
-    vr = F.div(F.mul(phi, H), PI)
+    vr = fdiv(fmul(phi, H), PI)
     if variant == "lecture":
-        hr = F.div(F.mul(F.add(theta, PI_2), W), PI)
+        hr = fdiv(fmul(fadd(theta, PI_2), W), PI)
     else:
-        hr = F.div(F.mul(F.add(theta, PI), W), TWO_PI)
+        hr = fdiv(fmul(fadd(theta, PI), W), TWO_PI)
     v = cast_trunc_int32(vr)
     h = cast_trunc_int32(hr)
     v = 0 if v < 0 else (height - 1 if v >= height else v)
@@ -592,7 +460,7 @@ def _neighbours(x: float, n: int) -> list[float]:
     out = [x]
     lo = hi = x
     for _ in range(n):
-        lo, hi = _pred(lo), _succ(hi)
+        lo, hi = next_down(lo), next_up(hi)
         out += [lo, hi]
     return out
 
