@@ -106,9 +106,11 @@ def test_counts_ids_and_flags(name):
 
 
 def test_hand_module_is_literal_data():
-    """hand_bump.py assembles dicts; it imports nothing that computes."""
+    """hand_bump.py assembles dicts; it imports nothing that computes (common.hand only builds
+    the case dict)."""
     src = (G.__file__.replace("bump.py", "hand_bump.py"))
     text = open(src, encoding="utf-8").read()
     imports = [ln for ln in text.splitlines() if ln.startswith(("import ", "from "))]
-    assert imports == ["from __future__ import annotations", "from typing import Any"], imports
+    assert imports == ["from __future__ import annotations", "from typing import Any",
+                       "from .common import hand"], imports
     assert H.BLINN and H.EXACT and H.FRAME and H.PATTERN and H.APPLY and H.IMAGE

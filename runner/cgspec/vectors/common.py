@@ -21,6 +21,26 @@ def enc(value: Any) -> Any:
     return value
 
 
+def hand(id: str, description: str, flags: list[str] | tuple[str, ...], args: dict[str, Any], *,
+         expect: Any = None, error: str | None = None, derivation: str | None = None,
+         acceptable: list[Any] | None = None) -> dict[str, Any]:
+    """A hand case: the expected value (or error) typed in by whoever worked it out."""
+    c: dict[str, Any] = {"id": id, "description": description}
+    if flags:
+        c["flags"] = list(flags)
+    c["provenance"] = "hand"
+    if derivation:
+        c["derivation"] = derivation
+    c["args"] = args
+    if error is not None:
+        c["expect_error"] = error
+    else:
+        c["expect"] = expect
+    if acceptable:
+        c["acceptable"] = acceptable
+    return c
+
+
 def window(xmin: float, ymin: float, xmax: float, ymax: float) -> dict[str, float]:
     return {"xmin": xmin, "ymin": ymin, "xmax": xmax, "ymax": ymax}
 

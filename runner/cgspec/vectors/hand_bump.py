@@ -17,6 +17,8 @@ from __future__ import annotations
 
 from typing import Any
 
+from .common import hand
+
 NAN, INF, NINF = "NaN", "Infinity", "-Infinity"
 
 X = [1.0, 0.0, 0.0]
@@ -26,19 +28,6 @@ O3 = [0.0, 0.0, 0.0]
 K280 = 2.443460952792061          # fl(280 * K)
 
 
-def hand(id: str, description: str, flags: list[str], args: dict[str, Any], *,
-         expect: Any = None, error: str | None = None,
-         derivation: str | None = None) -> dict[str, Any]:
-    c: dict[str, Any] = {"id": id, "description": description, "flags": flags,
-                         "provenance": "hand"}
-    if derivation:
-        c["derivation"] = derivation
-    c["args"] = args
-    if error is not None:
-        c["expect_error"] = error
-    else:
-        c["expect"] = expect
-    return c
 
 
 def bl(pu, pv, bu, bv, form) -> dict[str, Any]:

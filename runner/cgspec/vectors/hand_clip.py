@@ -14,6 +14,8 @@ from __future__ import annotations
 
 from typing import Any
 
+from .common import hand
+
 # ---- windows used throughout (literal data) -------------------------------------------
 W = {"xmin": 1.0, "ymin": 2.0, "xmax": 9.0, "ymax": 6.0}          # the main window, 8 x 4
 B = {"xmin": -2.5, "ymin": -1.5, "xmax": -0.5, "ymax": 0.5}       # negative, non-integer
@@ -28,21 +30,6 @@ WIDE = {"xmin": -1.7e308, "ymin": 0.0, "xmax": 1.7e308, "ymax": 1.0}
 MAXW = {"xmin": 0.0, "ymin": 0.0, "xmax": 1.7976931348623157e308, "ymax": 1.0}
 
 
-def hand(id: str, description: str, flags: list[str], args: dict[str, Any], *,
-         expect: Any = None, error: str | None = None, derivation: str | None = None,
-         acceptable: list[Any] | None = None) -> dict[str, Any]:
-    c: dict[str, Any] = {"id": id, "description": description, "flags": flags,
-                         "provenance": "hand"}
-    if derivation:
-        c["derivation"] = derivation
-    c["args"] = args
-    if error is not None:
-        c["expect_error"] = error
-    else:
-        c["expect"] = expect
-    if acceptable is not None:
-        c["acceptable"] = acceptable
-    return c
 
 
 def seg(p0, p1, window) -> dict[str, Any]:

@@ -14,26 +14,16 @@ from __future__ import annotations
 
 from typing import Any
 
+from .common import hand
+
 I32_MAX = 2147483647
 I32_MIN = -2147483648
 
 
 def H(id: str, description: str, args: dict[str, Any], expect: Any = None, *, error: str | None = None,
       flags: tuple[str, ...] = (), derivation: str | None = None, acceptable: list | None = None) -> dict[str, Any]:
-    c: dict[str, Any] = {"id": id, "description": description}
-    if flags:
-        c["flags"] = list(flags)
-    c["provenance"] = "hand"
-    if derivation:
-        c["derivation"] = derivation
-    c["args"] = args
-    if error is not None:
-        c["expect_error"] = error
-    else:
-        c["expect"] = expect
-        if acceptable:
-            c["acceptable"] = acceptable
-    return c
+    return hand(id, description, flags, args, expect=expect, error=error, derivation=derivation,
+                acceptable=acceptable)
 
 
 # =======================================================================================
