@@ -11,33 +11,20 @@
 
 #include "cgref/bump.h"
 #include "cgref/errors.h"
+#include "testing.h"
 
 using namespace cgref;
 using namespace cgref::bump;
+
+using namespace cgtest;
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-uint64_t bits(double x) {
-    uint64_t u;
-    std::memcpy(&u, &x, sizeof u);
-    return u;
-}
-
 #define EXPECT_BITS(got, want)                                                             \
     EXPECT_TRUE(same_bits((got), (want))) << "got " << (got) << ", want " << (want)
-
-#define EXPECT_VEC(v, X, Y, Z)                                                             \
-    do {                                                                                   \
-        const Vec3 v_ = (v);                                                               \
-        EXPECT_TRUE(same_bits(v_.x, (X)) && same_bits(v_.y, (Y)) && same_bits(v_.z, (Z)))  \
-            << "got (" << v_.x << ", " << v_.y << ", " << v_.z << "), want (" << (X)       \
-            << ", " << (Y) << ", " << (Z) << ")";                                          \
-    } while (0)
 
 #define EXPECT_BUMP(r, B, BU, BV)                                                          \
     do {                                                                                   \
@@ -46,16 +33,6 @@ uint64_t bits(double x) {
             << "got {" << r_.b << ", " << r_.bu << ", " << r_.bv << "}, want {" << (B)     \
             << ", " << (BU) << ", " << (BV) << "}";                                        \
     } while (0)
-
-template <typename F>
-std::string error_code(F f) {
-    try {
-        f();
-    } catch (const CgError &e) {
-        return e.code;
-    }
-    return "none";
-}
 
 const Vec3 X{1, 0, 0}, Y{0, 1, 0}, Z{0, 0, 1};
 
@@ -77,11 +54,11 @@ TEST(Bump, Constants) {
 TEST(Bump, BlinnNormalPlane) {
     for (BlinnForm form : {BlinnForm::Lecture, BlinnForm::Unit}) {
         BlinnNormal r = blinn_normal(X, Y, 0.5, 0.25, form);
-        EXPECT_VEC(r.n, 0.0, 0.0, 1.0);
-        EXPECT_VEC(r.a, -1.0, 0.0, 0.0);
-        EXPECT_VEC(r.b, 0.0, 1.0, 0.0);
-        EXPECT_VEC(r.d, -0.5, -0.25, 0.0);
-        EXPECT_VEC(r.n_prime, -0.5, -0.25, 1.0);
+        EXPECT_VEC3(r.n, 0.0, 0.0, 1.0);
+        EXPECT_VEC3(r.a, -1.0, 0.0, 0.0);
+        EXPECT_VEC3(r.b, 0.0, 1.0, 0.0);
+        EXPECT_VEC3(r.d, -0.5, -0.25, 0.0);
+        EXPECT_VEC3(r.n_prime, -0.5, -0.25, 1.0);
         EXPECT_BITS(r.n_len, 1.0);
     }
 }
@@ -94,13 +71,13 @@ TEST(Bump, BlinnNormalPlane) {
 //   unit: d / 6 = (-3, 0, 0), n' = (-3, 0, 6).
 TEST(Bump, BlinnNormalScaledPlane) {
     BlinnNormal lec = blinn_normal({2, 0, 0}, {0, 3, 0}, 1.0, 0.0, BlinnForm::Lecture);
-    EXPECT_VEC(lec.a, -18.0, 0.0, 0.0);
-    EXPECT_VEC(lec.b, 0.0, 12.0, 0.0);
-    EXPECT_VEC(lec.n_prime, -18.0, 0.0, 6.0);
+    EXPECT_VEC3(lec.a, -18.0, 0.0, 0.0);
+    EXPECT_VEC3(lec.b, 0.0, 12.0, 0.0);
+    EXPECT_VEC3(lec.n_prime, -18.0, 0.0, 6.0);
     EXPECT_BITS(lec.n_len, 6.0);
     BlinnNormal uni = blinn_normal({2, 0, 0}, {0, 3, 0}, 1.0, 0.0, BlinnForm::Unit);
-    EXPECT_VEC(uni.d, -3.0, 0.0, 0.0);
-    EXPECT_VEC(uni.n_prime, -3.0, 0.0, 6.0);
+    EXPECT_VEC3(uni.d, -3.0, 0.0, 0.0);
+    EXPECT_VEC3(uni.n_prime, -3.0, 0.0, 6.0);
 }
 
 // The errors of blinn_normal, in spec order.
@@ -133,16 +110,16 @@ TEST(Bump, BlinnNormalErrors) {
 TEST(Bump, ExactNormalBZeroIsLecture) {
     const Vec3 zero{0, 0, 0};
     ExactNormal r = exact_normal(X, Y, zero, zero, 0.0, 0.5, 0.0);
-    EXPECT_VEC(r.n, 0.0, 0.0, 1.0);
-    EXPECT_VEC(r.pu_prime, 1.0, 0.0, 0.5);
-    EXPECT_VEC(r.pv_prime, 0.0, 1.0, 0.0);
-    EXPECT_VEC(r.n_prime, -0.5, 0.0, 1.0);
-    EXPECT_VEC(blinn_normal(X, Y, 0.5, 0.0, BlinnForm::Lecture).n_prime, -0.5, 0.0, 1.0);
+    EXPECT_VEC3(r.n, 0.0, 0.0, 1.0);
+    EXPECT_VEC3(r.pu_prime, 1.0, 0.0, 0.5);
+    EXPECT_VEC3(r.pv_prime, 0.0, 1.0, 0.0);
+    EXPECT_VEC3(r.n_prime, -0.5, 0.0, 1.0);
+    EXPECT_VEC3(blinn_normal(X, Y, 0.5, 0.0, BlinnForm::Lecture).n_prime, -0.5, 0.0, 1.0);
     // nu = (2, 0, 0), b = 0.25: pu' = ((1 + 0) + 0.5, 0, 0.5) = (1.5, 0, 0.5);
     // n' = (0*0 - 0.5*1, 0.5*0 - 1.5*0, 1.5*1 - 0*0) = (-0.5, 0, 1.5).
     ExactNormal s = exact_normal(X, Y, {2, 0, 0}, zero, 0.25, 0.5, 0.0);
-    EXPECT_VEC(s.pu_prime, 1.5, 0.0, 0.5);
-    EXPECT_VEC(s.n_prime, -0.5, 0.0, 1.5);
+    EXPECT_VEC3(s.pu_prime, 1.5, 0.0, 0.5);
+    EXPECT_VEC3(s.n_prime, -0.5, 0.0, 1.5);
     EXPECT_EQ(error_code([] { exact_normal(X, X, Z, Z, 0, 0, 0); }), "degenerate");
     EXPECT_EQ(error_code([] { exact_normal(X, Y, Z, Z, kInf, 0, 0); }), "invalid_argument");
 }
@@ -151,14 +128,14 @@ TEST(Bump, ExactNormalBZeroIsLecture) {
 TEST(Bump, PlaneFrame) {
     Frame f = frame(Surface::Plane, -0.0, 3.5, {});
     ASSERT_TRUE(f.hit);
-    EXPECT_VEC(*f.point, -0.0, 3.5, 0.0);
-    EXPECT_VEC(*f.n, 0.0, 0.0, 1.0);
-    EXPECT_VEC(*f.du, 1.0, 0.0, 0.0);
-    EXPECT_VEC(*f.dv, 0.0, 1.0, 0.0);
+    EXPECT_VEC3(*f.point, -0.0, 3.5, 0.0);
+    EXPECT_VEC3(*f.n, 0.0, 0.0, 1.0);
+    EXPECT_VEC3(*f.du, 1.0, 0.0, 0.0);
+    EXPECT_VEC3(*f.dv, 0.0, 1.0, 0.0);
     EXPECT_BITS(*f.uu, -0.0);
     EXPECT_BITS(*f.vv, 3.5);
-    EXPECT_VEC(*f.lecture_du, -1.0, 0.0, 0.0);
-    EXPECT_VEC(*f.lecture_dv, 0.0, 1.0, 0.0);
+    EXPECT_VEC3(*f.lecture_du, -1.0, 0.0, 0.0);
+    EXPECT_VEC3(*f.lecture_dv, 0.0, 1.0, 0.0);
     // The plane reads no parameter: a bad one is ignored.
     EXPECT_TRUE(frame(Surface::Plane, 0, 0, {{"radius", kNaN}}).hit);
 }
@@ -172,21 +149,21 @@ TEST(Bump, SphereEquator) {
     Frame f = frame(Surface::Sphere, 0.0, 0.0, {});
     ASSERT_TRUE(f.hit);
     const double k280 = 280.0 * DEG_K;
-    EXPECT_VEC(*f.point, 0.0, 0.0, 280.0);
-    EXPECT_VEC(*f.n, 0.0, 0.0, 1.0);
-    EXPECT_VEC(*f.du, k280, 0.0, -0.0);
-    EXPECT_VEC(*f.dv, 0.0, -k280, 0.0);
+    EXPECT_VEC3(*f.point, 0.0, 0.0, 280.0);
+    EXPECT_VEC3(*f.n, 0.0, 0.0, 1.0);
+    EXPECT_VEC3(*f.du, k280, 0.0, -0.0);
+    EXPECT_VEC3(*f.dv, 0.0, -k280, 0.0);
     EXPECT_BITS(*f.uu, 180.0);
     EXPECT_BITS(*f.vv, 180.0);
-    EXPECT_VEC(*f.lecture_du, -1.0, -0.0, 0.0);
-    EXPECT_VEC(*f.lecture_dv, 0.0, -1.0, 0.0);
+    EXPECT_VEC3(*f.lecture_du, -1.0, -0.0, 0.0);
+    EXPECT_VEC3(*f.lecture_dv, 0.0, -1.0, 0.0);
     // x = -0.0: n.x = -0/280 = -0; du.z = (-(-0)) K = +0; dv.x = ((-0*0)/280) K = -0;
     // lecture_du = -Norm((280, 0, +0)) = (-1, -0, -0); uu: atan(-0/280) = -0, H + -0 = H.
     Frame g = sphere_frame(-0.0, 0.0, 280.0);
-    EXPECT_VEC(*g.n, -0.0, 0.0, 1.0);
-    EXPECT_VEC(*g.du, k280, 0.0, 0.0);
-    EXPECT_VEC(*g.dv, -0.0, -k280, 0.0);
-    EXPECT_VEC(*g.lecture_du, -1.0, -0.0, -0.0);
+    EXPECT_VEC3(*g.n, -0.0, 0.0, 1.0);
+    EXPECT_VEC3(*g.du, k280, 0.0, 0.0);
+    EXPECT_VEC3(*g.dv, -0.0, -k280, 0.0);
+    EXPECT_VEC3(*g.lecture_du, -1.0, -0.0, -0.0);
     EXPECT_BITS(*g.uu, 180.0);
 }
 
@@ -198,16 +175,16 @@ TEST(Bump, SphereEquator) {
 TEST(Bump, SpherePoles) {
     Frame n = sphere_frame(0.0, 280.0, 280.0);
     ASSERT_TRUE(n.hit);
-    EXPECT_VEC(*n.point, 0.0, 280.0, 0.0);
-    EXPECT_VEC(*n.n, 0.0, 1.0, 0.0);
-    EXPECT_VEC(*n.du, 0.0, 0.0, -0.0);
-    EXPECT_VEC(*n.dv, 0.0, 0.0, 280.0 * DEG_K);
+    EXPECT_VEC3(*n.point, 0.0, 280.0, 0.0);
+    EXPECT_VEC3(*n.n, 0.0, 1.0, 0.0);
+    EXPECT_VEC3(*n.du, 0.0, 0.0, -0.0);
+    EXPECT_VEC3(*n.dv, 0.0, 0.0, 280.0 * DEG_K);
     EXPECT_BITS(*n.vv, 0.0);
     EXPECT_BITS(*n.uu, 180.0);
     EXPECT_FALSE(n.lecture_du.has_value());
     EXPECT_FALSE(n.lecture_dv.has_value());
     Frame s = sphere_frame(0.0, -280.0, 280.0);
-    EXPECT_VEC(*s.dv, 0.0, 0.0, -280.0 * DEG_K);
+    EXPECT_VEC3(*s.dv, 0.0, 0.0, -280.0 * DEG_K);
     EXPECT_BITS(*s.vv, 360.0);
     EXPECT_BITS(*s.uu, 180.0);
     // apply on a pole frame: du = 0, so t = 0: degenerate.
@@ -220,9 +197,9 @@ TEST(Bump, SpherePoles) {
 // miss carries nothing.
 TEST(Bump, SphereRimAndMiss) {
     Frame e = sphere_frame(280.0, 0.0, 280.0);
-    EXPECT_VEC(*e.point, 280.0, 0.0, 0.0);
+    EXPECT_VEC3(*e.point, 280.0, 0.0, 0.0);
     EXPECT_BITS(*e.uu, 360.0);
-    EXPECT_VEC(*e.lecture_du, -0.0, -0.0, 1.0);
+    EXPECT_VEC3(*e.lecture_du, -0.0, -0.0, 1.0);
     Frame w = sphere_frame(-280.0, 0.0, 280.0);
     EXPECT_BITS(*w.uu, 0.0);
     Frame m = sphere_frame(std::nextafter(280.0, 300.0), 0.0, 280.0);
@@ -239,16 +216,16 @@ TEST(Bump, SphereRimAndMiss) {
 //   hx = ((20*0.5)*0.25)/2 = 1.25, hy = +0: n.y = -0/|.| = -0.
 TEST(Bump, HeightFieldZeroSigns) {
     Frame p = frame(Surface::Parabola, 0.0, 0.0, {});
-    EXPECT_VEC(*p.point, 0.0, 0.0, 140.0);
-    EXPECT_VEC(*p.n, 0.0, 0.0, 1.0);
-    EXPECT_VEC(*p.du, 1.0, 0.0, -0.0);
-    EXPECT_VEC(*p.dv, 0.0, 1.0, -0.0);
+    EXPECT_VEC3(*p.point, 0.0, 0.0, 140.0);
+    EXPECT_VEC3(*p.n, 0.0, 0.0, 1.0);
+    EXPECT_VEC3(*p.du, 1.0, 0.0, -0.0);
+    EXPECT_VEC3(*p.dv, 0.0, 1.0, -0.0);
     EXPECT_FALSE(p.lecture_du.has_value());
     Frame c = frame(Surface::Cone, 0.0, 0.0, {});
-    EXPECT_VEC(*c.n, -0.0, -0.0, 1.0);
-    EXPECT_VEC(*c.du, 1.0, 0.0, 0.0);
+    EXPECT_VEC3(*c.n, -0.0, -0.0, 1.0);
+    EXPECT_VEC3(*c.du, 1.0, 0.0, 0.0);
     Frame w = frame(Surface::Wave, 0.0, 0.0, {});
-    EXPECT_VEC(*w.du, 1.0, 0.0, 1.25);
+    EXPECT_VEC3(*w.du, 1.0, 0.0, 1.25);
     EXPECT_BITS(w.n->y, -0.0);
     // The parabola's rim d2 == rr hits (z = 140 (1 - 1) = 0); just past it misses.
     EXPECT_TRUE(frame(Surface::Parabola, 280.0, 0.0, {}).hit);
@@ -392,13 +369,13 @@ TEST(Bump, MeshWaffleSquares) {
 // d = ((0.75*1 - 0*0)/-1, (0.75*0 - 0*1)/-1, (0.75*-0 - 0*0)/-1) = (-0.75, -0, +0):
 // p = (-0.75, 0 + -0, 1 + 0) = (-0.75, 0, 1): the same tilt, away from the bump.
 TEST(Bump, Apply) {
-    EXPECT_VEC(apply(Z, X, Y, 0.75, 0.0), -0.6, 0.0, 0.8);
-    EXPECT_VEC(apply(Z, X, {0, -1, 0}, 0.75, 0.0), -0.6, 0.0, 0.8);
+    EXPECT_VEC3(apply(Z, X, Y, 0.75, 0.0), -0.6, 0.0, 0.8);
+    EXPECT_VEC3(apply(Z, X, {0, -1, 0}, 0.75, 0.0), -0.6, 0.0, 0.8);
     // Any positive multiple of n: unit((0, 0, 5)) = (0, 0, 1).
-    EXPECT_VEC(apply({0, 0, 5}, X, Y, 0.75, 0.0), -0.6, 0.0, 0.8);
+    EXPECT_VEC3(apply({0, 0, 5}, X, Y, 0.75, 0.0), -0.6, 0.0, 0.8);
     // No bump: d = ((0*-1 - 0*0)/1, (0*0 - 0*1)/1, (0*0 - 0*0)/1) = (-0, 0, 0);
     // p = (0 + -0, 0 + 0, 1 + 0) = (0, 0, 1) = n.
-    EXPECT_VEC(apply(Z, X, Y, 0.0, 0.0), 0.0, 0.0, 1.0);
+    EXPECT_VEC3(apply(Z, X, Y, 0.0, 0.0), 0.0, 0.0, 1.0);
     EXPECT_EQ(error_code([] { apply({0, 0, 0}, X, Y, 0, 0); }), "degenerate");
     EXPECT_EQ(error_code([] { apply(X, X, Y, 0, 0); }), "degenerate");  // n in the tangent plane
     EXPECT_EQ(error_code([] { apply({1e200, 0, 0}, X, Y, 0, 0); }), "out_of_range");

@@ -8,31 +8,16 @@
 
 #include "cgref/clip.h"
 #include "cgref/errors.h"
+#include "testing.h"
 
 using namespace cgref;
+
+using namespace cgtest;
 
 namespace {
 
 const Window W{0, 0, 10, 10};
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-#define EXPECT_POINT(p, X, Y)                                                              \
-    do {                                                                                   \
-        EXPECT_TRUE(same_bits((p).x, (X)) && same_bits((p).y, (Y)))                        \
-            << "got (" << (p).x << ", " << (p).y << "), want (" << (X) << ", " << (Y) << ")"; \
-    } while (0)
-
-template <typename F>
-std::string error_code(F f) {
-    try {
-        f();
-    } catch (const CgError &e) {
-        return e.code;
-    }
-    return "none";
-}
 
 // spec/clip.md#outcode: strict comparisons, so the border is inside.
 TEST(Clip, Outcode) {

@@ -15,8 +15,11 @@
 #include "cgref/uv.h"
 #include "cgref/vec3.h"
 #include "wire.h"
+#include "testing.h"
 
 using namespace cgref;
+
+using namespace cgtest;
 
 namespace {
 
@@ -24,30 +27,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr auto L = TextureMode::Lecture;
 constexpr auto P = TextureMode::Periodic;
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-uint64_t bits(double d) {
-    uint64_t u;
-    std::memcpy(&u, &d, sizeof u);
-    return u;
-}
-
-template <typename F>
-std::string error_code(F f) {
-    try {
-        f();
-    } catch (const CgError &e) {
-        return e.code;
-    }
-    return "none";
-}
-
-#define EXPECT_VEC3(a, X, Y, Z)                                                            \
-    do {                                                                                   \
-        EXPECT_TRUE(same_bits((a).x, (X)) && same_bits((a).y, (Y)) && same_bits((a).z, (Z))) \
-            << "got (" << (a).x << ", " << (a).y << ", " << (a).z << ")";                  \
-    } while (0)
 
 #define EXPECT_TEXEL(t, H, V)                                                              \
     do {                                                                                   \

@@ -12,23 +12,14 @@
 #include "cgref/errors.h"
 #include "serve.h"
 #include "wire.h"
+#include "testing.h"
 
 using namespace cgref;
 using namespace cgref::wire;
 
+using namespace cgtest;
+
 namespace {
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-template <typename F>
-std::string error_code(F f) {
-    try {
-        f();
-    } catch (const CgError &e) {
-        return e.code;
-    }
-    return "none";
-}
 
 TEST(Wire, Numbers) {
     EXPECT_TRUE(std::isnan(as_number("NaN", "x")));
