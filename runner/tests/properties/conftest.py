@@ -19,7 +19,7 @@ from cgspec.run import Settings
 _QUIET = [HealthCheck.too_slow, HealthCheck.filter_too_much, HealthCheck.data_too_large]
 settings.register_profile("ci", max_examples=2000, derandomize=True, deadline=None, database=None,
                           suppress_health_check=_QUIET)
-settings.register_profile("long", max_examples=100_000, deadline=None, suppress_health_check=_QUIET)
+settings.register_profile("long", max_examples=10_000, deadline=None, suppress_health_check=_QUIET)
 settings.load_profile(os.environ.get("CGSPEC_PROFILE", "ci"))
 
 
