@@ -405,6 +405,7 @@ PLANE_BASIS_NOTES = {
     "underflow": "n.n underflows to 0: a zero normal.",
     "bad-input": "A non-finite, missing or mistyped argument.",
     "precedence": "out_of_range checks come before the degenerate ones.",
+    "min-normal": "A squared length exactly 2^-1022 (MIN_NORMAL) is accepted, a subnormal one is degenerate: the test is strict.",
 }
 
 S = 0.7071067811865475   # 1/sqrt(2): sqrt(2) rounds to 1.4142135623730951, 1/that to 0.7071067811865475
@@ -423,6 +424,22 @@ PLANE_BASIS = [
       _pb([0.0, 0.0, 1.0], [0.0, 0.0, 0.0], [3.0, 4.0, 12.0]),
       {"u": [0.6, 0.8, 0.0], "v": [-0.8, 0.6, 0.0], "n": [0.0, 0.0, 1.0]}, flags=("off-plane-p1", "axis"),
       derivation="d = (3,4,12), dd = 169. k = (0 + 0) + 12*1 = 12. w = (3 - 12*0, 4 - 12*0, 12 - 12*1) = (3, 4, 0): the projection. ww = 25 > 1e-12*169, u = (0.6, 0.8, 0.0), v as in xy-plane-3-4-5."),
+    H("plane-basis/normal-length-min-normal", "n = (2^-511, 0, 0): n.n = 2^-1022 exactly, MIN_NORMAL, which the strict test `nn < MIN_NORMAL` accepts.",
+      _pb([1.4916681462400413e-154, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 1.0, 0.0]),
+      {"u": [0.0, 1.0, 0.0], "v": [0.0, 0.0, 1.0], "n": [1.0, 0.0, 0.0]}, flags=("min-normal", "axis"),
+      derivation="nn = (2^-1022 + 0) + 0 = 2^-1022 (exact). d = (0,1,0), dd = 1. N = n / sqrt(2^-1022) = (2^-511/2^-511, 0, 0) = (1, 0, 0). "
+      "k = (0*1 + 1*0) + 0*0 = 0; w = (0 - 0*1, 1 - 0*0, 0 - 0*0) = (0, 1, 0); k2 = 0, w unchanged; ww = 1. u = (0, 1, 0). "
+      "v = N x u = (0*0 - 0*1, 0*0 - 1*0, 1*1 - 0*0) = (0 - 0, 0 - 0, 1 - 0) = (0, 0, 1)."),
+    H("plane-basis/separation-min-normal", "P1 - P0 = (2^-511, 0, 0): |P1 - P0|^2 = 2^-1022 exactly, accepted (the test is strict); so is ww = 2^-1022.",
+      _pb([0.0, 0.0, 1.0], [0.0, 0.0, 0.0], [1.4916681462400413e-154, 0.0, 0.0]),
+      {"u": [1.0, 0.0, 0.0], "v": [0.0, 1.0, 0.0], "n": [0.0, 0.0, 1.0]}, flags=("min-normal", "axis"),
+      derivation="nn = 1, N = (0,0,1). d = (2^-511, 0, 0), dd = 2^-1022. k = (2^-511*0 + 0*0) + 0*1 = 0; w = (2^-511 - 0*0, 0 - 0*0, 0 - 0*1) = (2^-511, 0, 0); "
+      "k2 = 0; ww = 2^-1022: not <= 1e-12 * 2^-1022 and not < MIN_NORMAL. u = w / 2^-511 = (1, 0, 0). "
+      "v = N x u = (0*0 - 1*0, 1*1 - 0*0, 0*0 - 0*1) = (0 - 0, 1 - 0, 0 - 0) = (0, 1, 0)."),
+    H("plane-basis/separation-subnormal", "P1 - P0 = (2^-520, 0, 0): |P1 - P0|^2 = 2^-1040 exactly, subnormal: degenerate (a unit vector cannot be made from it).",
+      _pb([0.0, 0.0, 1.0], [0.0, 0.0, 0.0], [2.913414348125081e-157, 0.0, 0.0]),
+      error="degenerate", flags=("min-normal", "degenerate"),
+      derivation="dd = (2^-520)^2 = 2^-1040 < 2^-1022 = MIN_NORMAL."),
     H("plane-basis/xz-plane", "n = (0,3,0), P0 = 0, P1 = (2,0,0): N = (0,1,0), u = (1,0,0), v = N x u.",
       _pb([0.0, 3.0, 0.0], [0.0, 0.0, 0.0], [2.0, 0.0, 0.0]),
       {"u": [1.0, 0.0, 0.0], "v": [0.0, 0.0, -1.0], "n": [0.0, 1.0, 0.0]}, flags=("axis",),
@@ -504,6 +521,10 @@ def _pc(p: Any, p0: Any, u: Any = UX, v: Any = UY) -> dict[str, Any]:
 PLANE_COORDS = [
     H("plane-coords/axis", "P = (4,6,3), P0 = (1,2,3), u = x, v = y: d = (3,4,0), a = (3*1 + 4*0) + 0*0 = 3, b = (3*0 + 4*1) + 0*0 = 4.", _pc([4.0, 6.0, 3.0], [1.0, 2.0, 3.0]), [3.0, 4.0], flags=("axis-basis",)),
     H("plane-coords/off-plane", "P = (4,6,100): 97 units off the plane z = 3; the coordinates are those of its projection: [3, 4].", _pc([4.0, 6.0, 100.0], [1.0, 2.0, 3.0]), [3.0, 4.0], flags=("off-plane", "axis-basis")),
+    H("plane-coords/v-too-long", "v = (0, 1.000000002, 0): v.v = fl(1.000000002^2) = 1.0000000039999999, |v.v - 1| = 4e-9 > 1e-9: not orthonormal.", _pc([1.0, 2.0, 3.0], [0.0, 0.0, 0.0], UX, [0.0, 1.000000002, 0.0]), error="degenerate", flags=("not-orthonormal", "tolerance")),
+    H("plane-coords/dot-at-tolerance", "u = (1,0,0), v = (1e-9, 1, 0): u.v = fl(1e-9) exactly, the tolerance itself, accepted (the test is <=); v.v = 1 + 1e-18 rounds to 1.", _pc([3.0, 4.0, 0.0], [0.0, 0.0, 0.0], UX, [1e-9, 1.0, 0.0]), [3.0, 4.000000003], flags=("tolerance",),
+      derivation="d = (3, 4, 0). uu = 1, vv = (1e-18 + 1) + 0 = 1.0, uv = (1*1e-9 + 0*1) + 0*0 = 1e-9 = ORTHO_TOL: all three within. "
+      "a = (3*1 + 4*0) + 0*0 = 3. b = (3*1e-9 + 4*1) + 0*0 = fl(3e-9 + 4) = 4.000000003 (+ 0 exact)."),
     H("plane-coords/origin", "P = P0: d = 0, [0, 0].", _pc([1.0, 2.0, 3.0], [1.0, 2.0, 3.0]), [0.0, 0.0], flags=("axis-basis",)),
     H("plane-coords/negative", "P = (-1,-2,3), P0 = (1,2,3): d = (-2,-4,0); a = (-2*1 + -4*0) + 0*0 = (-2 + -0) + 0 = -2; b = (-2*0 + -4*1) + 0*0 = (-0 + -4) + 0 = -4.", _pc([-1.0, -2.0, 3.0], [1.0, 2.0, 3.0]), [-2.0, -4.0], flags=("axis-basis",)),
     H("plane-coords/negative-zero", "P = (-0.0,-0.0,-0.0), P0 = 0: d = (-0,-0,-0) (-0 - +0 = -0); a = (-0*1 + -0*0) + -0*0 = -0.0; b likewise -0.0.", _pc([-0.0, -0.0, -0.0], [0.0, 0.0, 0.0]), [-0.0, -0.0], flags=("negative-zero",)),
@@ -643,6 +664,9 @@ SPHERE_NOTES = {
     "overflow": "P - C or its square overflows: out_of_range, checked before the degenerate tests.",
     "bad-input": "A non-finite, missing or mistyped argument; a bad dimension; an unknown variant.",
     "one-pixel": "A 1 x 1 image: every point maps to [0, 0].",
+    "clamp": "A 64 x 64 image (even sides, powers of two so the pinned arithmetic is exact): vr = 64 or hr = 64 reaches the clamp to 63.",
+    "min-normal": "|P - C|^2 exactly 2^-1022 is accepted, a subnormal one is degenerate: the test is strict.",
+    "tolerance": "|P - C| differs from R by less than 1e-9 R: on the sphere.",
 }
 
 O3 = [0.0, 0.0, 0.0]
@@ -697,6 +721,18 @@ SPHERE = [
     H("sphere/radius-infinity", "radius Infinity.", _sp([0.0, 1.0, 0.0], radius="Infinity"), error="invalid_argument", flags=("radius", "bad-input")),
     H("sphere/tiny-radius", "R = 1e-160, P = (0, 1e-160, 0): |P - C|^2 = 1e-320 is subnormal (below MIN_NORMAL): degenerate.", _sp([0.0, 1e-160, 0.0], radius=1e-160), error="degenerate", flags=("off-sphere", "radius")),
     H("sphere/small-radius-ok", "R = 1e-100, P = (0, 1e-100, 0): s = fl(1e-100^2) is normal, sqrt gives 1e-100 back, |dist - R| = 0: the north pole [50, 50].", _sp([0.0, 1e-100, 0.0], radius=1e-100), [50, 50], flags=("pole",), derivation=W101H51),
+    H("sphere/distance-min-normal", "R = 2^-511, P = (2^-511, 0, 0): s = 2^-1022 exactly, MIN_NORMAL, accepted (the test is strict); on the equator at +x, z = 0: [0, 25].", _sp([1.4916681462400413e-154, 0.0, 0.0], radius=1.4916681462400413e-154), [0, 25], flags=("min-normal", "seam-z0"),
+      derivation="s = 2^-1022, dist = 2^-511 = R, gap 0. ratio = 0 / R = 0, phi = acos(0) ~ pi/2, vr = (phi*51)/PI ~ 25.5 -> 25 -> v = 50 - 25 = 25. "
+      "z = 0, x > 0: theta = PI_2, hr = ((PI_2 + PI_2)*101)/PI = (PI*101)/PI = 101 -> clamped to 100 -> h = 100 - 100 = 0."),
+    H("sphere/distance-subnormal", "R = 2^-520, P = (0, 2^-520, 0): exactly on the sphere, but s = 2^-1040 is subnormal: degenerate.", _sp([0.0, 2.913414348125081e-157, 0.0], radius=2.913414348125081e-157), error="degenerate", flags=("min-normal", "radius"),
+      derivation="s = (0 + 2^-1040) + 0 = 2^-1040 < MIN_NORMAL (checked before the tolerance test, so exactness does not rescue it)."),
+    H("sphere/tolerance-r280", "R = 280, P = (0, 0, 280.00000001): |P - C| - R ~ 1e-8, well inside 1e-9 * 280 = 2.8e-7: on the sphere, the front point [50, 25].", _sp([0.0, 0.0, 280.00000001], radius=280.0), [50, 25], flags=("tolerance", "equator"),
+      derivation="dist = 280.00000001 (sqrt of its square), gap ~ 1e-8 <= 2.8e-7. ratio = 0/280 = 0, phi ~ pi/2, vr ~ 25.5 -> v = 25. "
+      "theta = atan(0/280.00000001) = atan(+0) = +0, hr = (PI_2*101)/PI ~ 50.5 -> 50 -> h = 50."),
+    H("sphere/lecture-south-pole-64", "(0,-1,0) on a 64 x 64 image: vr = (acos(-1)*64)/PI = 64 (63.99... if libm is an ulp below pi): v is 63 either way, by the clamp or not, then flipped to 0. theta = 0: hr = (PI_2*64)/PI = 32 exactly -> h = 64 - 32 - 1 = 31.", _sp([0.0, -1.0, 0.0], w=64, h=64), [31, 0], flags=("pole", "clamp")),
+    H("sphere/lecture-z0-clamp-64", "(0.6, 0.8, 0) on a 64 x 64 image: z = 0, x > 0: theta = PI_2, hr = ((PI_2 + PI_2)*64)/PI = (PI*64)/PI = 64 exactly: clamped to 63, flipped to 0. phi = acos(0.8) = 0.6435..., vr = 13.109... -> v = 64 - 13 - 1 = 50.", _sp([0.6, 0.8, 0.0], w=64, h=64), [0, 50], flags=("seam-z0", "clamp"),
+      derivation="|P|^2 = (0.36 + 0.6400000000000001) + 0 = 1.0000000000000002 (within the tolerance of R = 1). vr = (0.6435011087932844*64)/PI = 13.1093 (0.1 from any cell boundary)."),
+    H("sphere/atan2-pole-minus-zero-z", "atan2 variant, (0, 1, -0.0): dx = 0 and dz = -0.0 = 0: the pole branch, theta = 0 (not atan2(+0, -0) = pi): hr = (PI*64)/TWO_PI = 32 -> h = 31; acos(1) = 0 -> v = 63.", _sp([0.0, 1.0, -0.0], variant="atan2", w=64, h=64), [31, 63], flags=("pole", "negative-zero")),
     H("sphere/difference-overflow", "C = (-1e308,0,0), P = (1e308,0,0): P - C overflows.", _sp([1e308, 0.0, 0.0], center=[-1e308, 0.0, 0.0], radius=1e308), error="out_of_range", flags=("overflow",)),
     H("sphere/square-overflow", "R = 1e200, P = (1e200,0,0): on the sphere, but |P - C|^2 overflows.", _sp([1e200, 0.0, 0.0], radius=1e200), error="out_of_range", flags=("overflow",)),
     H("sphere/overflow-and-bad-radius", "P - C overflows and radius -1: out_of_range first.", _sp([1e308, 0.0, 0.0], center=[-1e308, 0.0, 0.0], radius=-1.0), error="out_of_range", flags=("overflow", "radius")),
