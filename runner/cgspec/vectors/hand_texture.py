@@ -379,6 +379,9 @@ SAMPLE = [
     H("sample/float-sample", "A sample 1.5.", _sa(_img(pixels=[1.5] + IMG3x2["pixels"][1:]), 0, 0), error="invalid_argument", flags=("bad-image",)),
     H("sample/short-pixels", "17 samples for a 3 x 2 x 3 image.", _sa(_img(pixels=IMG3x2["pixels"][:-1]), 0, 0), error="invalid_argument", flags=("bad-image",)),
     H("sample/long-pixels", "19 samples for a 3 x 2 x 3 image: the count must be exact, not just enough.", _sa(_img(pixels=IMG3x2["pixels"] + [0]), 0, 0), error="invalid_argument", flags=("bad-image",)),
+    H("sample/negative-height", "width 0, height -1, no pixels: the count (0) matches, but a height must be in [0, 2^31 - 1].", _sa({"width": 0, "height": -1, "channels": 3, "maxval": 255, "pixels": []}, 0, 0), error="invalid_argument", flags=("bad-image",)),
+    H("sample/image-10x10", "A 10 x 10 RGB image (300 samples), all 0 but texel (h=3, v=7) = (51, 102, 204): 51/255 = 0.2, 102/255 = 0.4, 204/255 = 0.8 (each 1/5, 2/5, 4/5 rounded once), times 1.", _sa({"width": 10, "height": 10, "channels": 3, "maxval": 255, "pixels": [0] * 219 + [51, 102, 204] + [0] * 78}, 3, 7), [0.2, 0.4, 0.8], flags=("column-row",),
+      derivation="(v*width + h)*channels = (7*10 + 3)*3 = 219: pixels[219..221]."),
     H("sample/negative-width", "width -1, height 0, no pixels: the count (0) matches, but a width must be in [0, 2^31 - 1].", _sa({"width": -1, "height": 0, "channels": 3, "maxval": 255, "pixels": []}, 0, 0), error="invalid_argument", flags=("bad-image",)),
     H("sample/channels-2", "channels 2.", _sa(_img(channels=2, pixels=[0] * 12), 0, 0), error="invalid_argument", flags=("bad-image",)),
     H("sample/maxval-zero", "maxval 0.", _sa(_img(maxval=0, pixels=[0] * 18), 0, 0), error="invalid_argument", flags=("bad-image",)),
@@ -638,6 +641,11 @@ TRIANGLE = [
     H("triangle/tb-three-components", "tb = [1, 0, 0] (a point has two).", _tr([1.0, 1.0, 0.0], tb=[1.0, 0.0, 0.0]), error="invalid_argument", flags=("bad-input",)),
     H("triangle/a-two-components", "a = [0, 0].", _tr([1.0, 1.0, 0.0], a=[0.0, 0.0]), error="invalid_argument", flags=("bad-input",)),
     H("triangle/missing-tc", "tc missing.", {"a": A0, "b": B4, "c": C4, "p": [1.0, 1.0, 0.0], "ta": TA, "tb": TB}, error="invalid_argument", flags=("bad-input",)),
+    H("triangle/denominator-min-normal", "A = 0, B = (2^-255, 0, 0), C = (0, 2^-256, 0): denom = d00*d11 - d01^2 = 2^-510 * 2^-512 = 2^-1022 exactly, MIN_NORMAL, accepted (the test is strict). P = A: [1, 0, 0].",
+      _tr([0.0, 0.0, 0.0], b=[1.727233711018889e-77, 0.0, 0.0], c=[0.0, 8.636168555094445e-78, 0.0], ta=[0.25, 0.75]), _res(1.0, 0.0, 0.0, 0.25, 0.75, True), flags=("degenerate",),
+      derivation="v0 = (2^-255, 0, 0), v1 = (0, 2^-256, 0), v2 = 0. d00 = 2^-510, d01 = 0, d11 = 2^-512, d20 = d21 = 0. m = d00*d11 = 2^-1022, q = 0, "
+      "denom = 2^-1022: not <= 1e-12*m, not < MIN_NORMAL. beta = (d11*0 - 0*0)/denom = 0, gamma = 0, alpha = (1 - 0) - 0 = 1. "
+      "s = (1*0.25 + 0*1) + 0*0 = 0.25, t = (1*0.75 + 0*0) + 0*1 = 0.75; all weights >= 0: inside."),
     H("triangle/degenerate-and-nan", "A zero-area triangle and a NaN in P: invalid_argument first.", _tr(["NaN", 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]), error="invalid_argument", flags=("bad-input", "degenerate")),
 ]
 
