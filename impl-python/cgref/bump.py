@@ -475,10 +475,7 @@ def _edge_index(i: int, size: int, edge: str) -> int:
 
 
 def image_gradient(image: Image, u: int, v: int, scale: float, edge: str) -> ImageGradient:
-    check_image(image)
-    for val, name in ((u, "u"), (v, "v")):
-        if isinstance(val, bool) or not isinstance(val, int) or not -2 ** 63 <= val < 2 ** 63:
-            raise invalid(f"{name} must be an integer within int64")
+    check_image(image)                        # u, v: int64 integers, checked by the wire
     _check_num(scale, "scale")
     if edge not in EDGES:
         raise invalid("edge must be clamp or wrap")

@@ -2,6 +2,8 @@
 `cgspec run` catches (cosmic-ray, https://cosmic-ray.readthedocs.io).
 
     python -m cgspec.mutation [--module clip.py]... [--op 'clip.*']...
+    python -m cgspec.mutation --report --module bump.py     # re-read the last session
+    python -m cgspec.mutation --recheck --module bump.py    # its survivors vs today's vectors
 
 Each mutant is one small change to a module of impl-python/cgref (a flipped comparison, a
 changed constant, a swapped operator); it is killed when `cgspec run` over the vectors
@@ -73,6 +75,11 @@ def run_module(module: str, ops: list[str], timeout: float) -> dict:
         p = cosmic_ray(*step)
         if p.returncode != 0:
             raise SystemExit(f"cosmic-ray {step[0]} failed:\n{p.stdout}\n{p.stderr}")
+    return summarize(module, session)
+
+
+def summarize(module: str, session: Path) -> dict:
+    """Counts and survivors of a finished (or interrupted) session, equivalents marked."""
     dump = cosmic_ray("dump", str(session)).stdout.splitlines()
     eq = load_equivalents()
     counts: Counter = Counter()
@@ -126,6 +133,38 @@ def check(tree: str, ops: list[str]) -> int:
     return 0
 
 
+def recheck(module: str, ops: list[str]) -> list[tuple[dict, str]]:
+    """Each non-equivalent survivor of the module's last session, re-applied (patch) to a
+    fresh copy of today's package and judged against today's vectors: the quick loop after
+    adding vectors for survivors. A mutant whose code is gone no longer applies."""
+    survivors = [x for x in summarize(module, WORK / f"{Path(module).stem}.sqlite")["survivors"]
+                 if not x["equivalent"]]
+    out = []
+    for x in survivors:
+        tree = WORK / "recheck"
+        if tree.exists():
+            shutil.rmtree(tree)
+        shutil.copytree(ROOT / "impl-python" / "cgref", tree / "cgref",
+                        ignore=shutil.ignore_patterns("__pycache__"))
+        p = subprocess.run(["patch", "-s", "-p0", "-F0", str(tree / "cgref" / module)],
+                           input=_body(x["diff"]), text=True, capture_output=True)
+        if p.returncode != 0:
+            out.append((x, "no longer applies"))
+            continue
+        q = subprocess.run([sys.executable, "-m", "cgspec.mutation", "check", "--tree", str(tree),
+                            *[a for g in ops for a in ("--op", g)]], capture_output=True, text=True)
+        out.append((x, "killed" if q.returncode != 0 else "SURVIVED"))
+    return out
+
+
+def _body(diff: str) -> str:
+    """The hunks of a cosmic-ray diff, without its file header (patch is given the file)."""
+    lines = diff.splitlines(keepends=True)
+    start = next(i for i, line in enumerate(lines) if line.startswith("@@"))
+    body = "".join(lines[start:])
+    return body if body.endswith("\n") else body + "\n"
+
+
 def main(argv: list[str] | None = None) -> int:
     if argv is None:
         argv = sys.argv[1:]
@@ -140,17 +179,30 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--op", action="append", default=[], help="op globs to run (default: the module's area)")
     ap.add_argument("--timeout", type=float, default=60.0, help="seconds per mutant")
     ap.add_argument("--json", metavar="FILE", help="also write the results here")
+    ap.add_argument("--recheck", action="store_true",
+                    help="re-judge the last session's survivors against the current vectors")
+    ap.add_argument("--report", action="store_true",
+                    help="only re-read the last session of each module (e.g. after recording equivalents)")
     a = ap.parse_args(argv)
     WORK.mkdir(parents=True, exist_ok=True)
     results = []
     for module in a.module or ["clip.py"]:
         ops = a.op or [AREA_OPS.get(module, "*")]
-        r = run_module(module, ops, a.timeout)
+        if a.recheck:
+            verdicts = recheck(module, ops)
+            for x, verdict in verdicts:
+                print(f"  line {x['line']} {x['operator']} — {verdict}")
+            left = sum(v == "SURVIVED" for _, v in verdicts)
+            print(f"{module}: {len(verdicts)} survivors rechecked, {left} still survive")
+            continue
+        r = (summarize(module, WORK / f"{Path(module).stem}.sqlite") if a.report
+             else run_module(module, ops, a.timeout))
         results.append(r)
         c = Counter(r["counts"])
         judged = c["killed"] + c["survived"]
+        pending = f", {c['not run']} not run yet" if c["not run"] else ""
         print(f"{module}: {c['killed']} killed, {c['survived']} survived, {c['equivalent']} equivalent, "
-              f"{c['incompetent']} incompetent (did not run) of {sum(c.values())} mutants; "
+              f"{c['incompetent']} incompetent (did not run){pending} of {sum(c.values())} mutants; "
               f"score {100.0 * c['killed'] / judged if judged else 0.0:.1f}% "
               f"(killed / (killed + non-equivalent survivors))")
         for s in r["survivors"]:

@@ -243,3 +243,15 @@ def test_call_decodes_like_the_spec():
                                                  "maxval": 1, "pixels": [0]},
                                        "u": 1.0, "v": 0, "scale": 1.0, "edge": "clamp"})
     assert e.value.code == "invalid_argument"
+
+
+def test_pattern_check_near_a_cell_border():
+    # uu = -2^-60: the exact gradient (s = 16 - 2^-60) and cell()'s rounding to the border
+    # (s = -16) are both accepted; anything else is not.
+    uu, vv = -(2.0 ** -60), 21.0
+    b, bu, bv = 0.4272184569608403, 0.18208008785988117, -0.056900027456212865
+    assert O.check_pattern("ripples", uu, vv, {"b": b, "bu": bu, "bv": bv}) == []
+    assert O.check_pattern("ripples", uu, vv, {"b": b, "bu": -bu, "bv": bv}) == []
+    assert O.check_pattern("ripples", uu, vv, {"b": b, "bu": 0.0, "bv": bv}) != []
+    # far from a border the rounding allowance does not apply
+    assert O.check_pattern("ripples", 1.0 - 2.0 ** -60, vv, {"b": b, "bu": bu, "bv": bv}) != []

@@ -664,11 +664,29 @@ def _close(got: float, want, tol: float) -> bool:
     return abs(mp(got) - want) <= tol * (1 + abs(want))
 
 
+# cell() rounds fmod(w, 64) + 64 once (spec/bump.md#cell): a coordinate within half an
+# ulp of 64 of a cell border may be evaluated at the border itself.
+CELL_ROUNDING = mp(2) ** -47
+
+
+def _border_sides(f, u0, v0, axis) -> list:
+    """The one-sided derivatives at the cell border (a multiple of 32) nearest to the point
+    along axis, if the point lies within CELL_ROUNDING of it; else nothing."""
+    c = (u0, v0)[axis]
+    border = mpmath.nint(c / 32) * 32
+    if c == border or abs(c - border) > CELL_ROUNDING:
+        return []
+    at = (border, v0) if axis == 0 else (u0, border)
+    h = mp(10) ** -40
+    return [fd_partial(f, *at, axis, -1, h=h), fd_partial(f, *at, axis, +1, h=h)]
+
+
 def check_pattern(name: str, uu: float, vv: float, got: dict, tol: float = 1e-9) -> list[str]:
     """b against the pattern's real height at (uu, vv); bu, bv against central differences
     of that height. At a crease (the one-sided differences disagree) the pipeline must
-    give one of the one-sided derivatives. Dimples: the continuous depression at the
-    lattice point (iu, iv) of the lecture's code."""
+    give one of the one-sided derivatives; within cell()'s rounding of a cell border it may
+    also give a one-sided derivative at that border. Dimples: the continuous depression at
+    the lattice point (iu, iv) of the lecture's code."""
     problems = []
     with mpmath.workdps(MP_DPS):
         if name == "dimples":
@@ -686,6 +704,9 @@ def check_pattern(name: str, uu: float, vv: float, got: dict, tol: float = 1e-9)
             left = fd_partial(f, u0, v0, axis, -1, h=mp(10) ** -40)
             right = fd_partial(f, u0, v0, axis, +1, h=mp(10) ** -40)
             smooth = abs(left - right) < 1e-12
+            border = [] if name == "dimples" else _border_sides(f, u0, v0, axis)
+            if any(_close(got[key], d, 1e-6) for d in border):
+                continue
             if smooth and not _close(got[key], central, tol):
                 problems.append(f"{key} {got[key]!r} vs central difference {mpmath.nstr(central, 17)}")
             if not smooth and not (_close(got[key], left, 1e-6) or _close(got[key], right, 1e-6)):

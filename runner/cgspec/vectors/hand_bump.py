@@ -649,6 +649,50 @@ FRAME = [
     hand("frame/wave-overflow", "x*k overflows on the wave surface.", ["overflow"],
          fr("wave", 1e308, 0.0, {"wavelength": 1.0}), error="out_of_range",
          derivation="k = 32; a = fl(1e308*32) = inf."),
+    # ---- the size range's four ends and the rims of small and cone surfaces (mutation run)
+    hand("frame/sphere-radius-size-min", "radius = 2^-60, the smallest size accepted: the "
+         "centre pixel hits at z = 2^-60.", ["params", "size-range"],
+         fr("sphere", 0.0, 0.0, {"radius": 8.673617379884035e-19}),
+         expect={"hit": True, "point": [0.0, 0.0, 8.673617379884035e-19], "n": [0.0, 0.0, 1.0]},
+         derivation="2^-60 <= r <= 2^60. d = (2^-120 - 0) - 0 = 2^-120 (normal), z = 2^-60; "
+         "|P| = sqrt(2^-120) = 2^-60, n = (0, 0, 1). (Subset.)"),
+    hand("frame/sphere-radius-below-size-min", "radius one ulp below 2^-60 is out of range.",
+         ["params", "size-range", "bad-input"],
+         fr("sphere", 0.0, 0.0, {"radius": 8.6736173798840345e-19}), error="out_of_range",
+         derivation="r = 2^-60 (1 - 2^-53) < 2^-60."),
+    hand("frame/sphere-radius-size-max", "radius = 2^60, the largest size accepted.",
+         ["params", "size-range"], fr("sphere", 0.0, 0.0, {"radius": 1.152921504606847e18}),
+         expect={"hit": True, "point": [0.0, 0.0, 1.152921504606847e18], "n": [0.0, 0.0, 1.0]},
+         derivation="d = 2^120, z = 2^60; n = (0, 0, 2^60 / 2^60). (Subset.)"),
+    hand("frame/parabola-height-minus-size-max", "height = -2^60 is accepted (|height| <= "
+         "2^60): the bowl's bottom is at z = -2^60.", ["params", "size-range", "parabola"],
+         fr("parabola", 0.0, 0.0, {"height": -1.152921504606847e18}),
+         expect={"hit": True, "point": [0.0, 0.0, -1.152921504606847e18]},
+         derivation="d2 = 0 <= rr; q = 0/78400 = 0; z = -2^60 * (1 - 0) = -2^60. (Subset.)"),
+    hand("frame/cone-height-size-max", "height = 2^60 is accepted: the apex is at z = 2^60.",
+         ["params", "size-range", "cone"], fr("cone", 0.0, 0.0, {"height": 1.152921504606847e18}),
+         expect={"hit": True, "point": [0.0, 0.0, 1.152921504606847e18]},
+         derivation="rho = 0; m = 2^60/280; z = 2^60 - m*0 = 2^60. (Subset.)"),
+    hand("frame/parabola-height-above-size-max", "height one ulp above 2^60.",
+         ["params", "size-range", "bad-input"],
+         fr("parabola", 0.0, 0.0, {"height": 1.1529215046068472e18}), error="out_of_range",
+         derivation="2^60 (1 + 2^-52) > 2^60."),
+    hand("frame/sphere-unit-east-rim", "Radius 1 at (1, 0): the rim with x in (0, 1], so a "
+         "test like x > 1 in place of x > 0 is caught: theta = +pi/2, uu = 360.",
+         ["sphere", "rim", "params"], fr("sphere", 1.0, 0.0, {"radius": 1.0}),
+         expect={"hit": True, "point": [1.0, 0.0, 0.0], "n": [1.0, 0.0, 0.0], "uu": 360.0},
+         derivation="d = (1 - 0) - 1 = 0, z = +0; n = (1/1, 0/1, 0/1). z == 0 and x > 0: theta "
+         "= H; uu = ((H + H)*360)/PI = (PI*360)/PI = 360 (as frame/sphere-radius5-rim)."),
+    hand("frame/sphere-unit-west-rim", "Radius 1 at (-1, 0): theta = -pi/2, uu = 0.",
+         ["sphere", "rim", "params", "negative"], fr("sphere", -1.0, 0.0, {"radius": 1.0}),
+         expect={"hit": True, "point": [-1.0, 0.0, 0.0], "n": [-1.0, 0.0, 0.0], "uu": 0.0},
+         derivation="d = 0, z = +0; z == 0, x < 0: theta = -H; uu = ((H - H)*360)/PI = 0."),
+    hand("frame/cone-rim", "Radius 5, height 10 at (3, 4): d2 = rr exactly, on the rim "
+         "(closed disc): a hit at z = 0.", ["cone", "rim", "params"],
+         fr("cone", 3.0, 4.0, {"radius": 5.0, "height": 10.0}),
+         expect={"hit": True, "point": [3.0, 4.0, 0.0]},
+         derivation="rr = 25, d2 = 9 + 16 = 25 <= 25; rho = 5, m = 10/5 = 2, z = 10 - 2*5 = 0. "
+         "(Subset.)"),
 ]
 
 
@@ -949,6 +993,9 @@ PATTERN = [
     hand("pattern/squares-top-edge", "c = 10 exactly belongs to the bevel: b = 2, bu = -0.5.",
          ["squares", "crease"], pa("squares", 26.0, 16.0), expect=bb(2.0, -0.5, 0.0),
          derivation="c = 10: not < 10, < 14: b = (14 - 10)/2 = 2; bu = -0.5."),
+    hand("pattern/squares-grout-edge", "c = 14 exactly belongs to the grout: flat.",
+         ["squares", "crease"], pa("squares", 30.0, 16.0), expect=FLAT,
+         derivation="s = 14, t = 0; c = 14: not < 10, not < 14: flat."),
     hand("pattern/squares-corner-tie", "s = t = -12: a tie goes to u.", ["squares", "tie"],
          pa("squares", 4.0, 4.0), expect=bb(1.0, 0.5, 0.0),
          derivation="|s| = |t| = 12: along u; b = 1; s < 0: bu = 0.5, bv = 0."),
@@ -959,6 +1006,45 @@ PATTERN = [
          error="invalid_argument", derivation="uu is NaN."),
     hand("pattern/missing-vv", "A missing argument.", ["bad-input"],
          {"name": "mesh", "uu": 0.0}, error="invalid_argument", derivation="vv is missing."),
+    # ---- cell borders and rims the mutation run found untested ---------------------------
+    hand("pattern/ripples-border-tiny-negative", "uu = -2^-60 is in cell -1, but fmod(uu, "
+         "64) + 64 rounds to 64, which cell() folds to m = 0 of an even cell: s = -16, not +16, "
+         "so bu keeps the sign of the cell to the right.", ["ripples", "period-boundary", "rounding",
+                                                             "negative"],
+         pa("ripples", -8.673617379884035e-19, 21.0),
+         expect=bb(0.4272184569608403, 0.18208008785988117, -0.056900027456212865),
+         derivation="cell(-2^-60): m2 = -2^-60 < 0, m2 + 64 = 64 (rounded), == 64 -> 0: (0, 0), "
+         "s = -16; cell(21) = (21, 0), t = 5. rho = sqrt(256 + 25) = 16.76305461424021; wave(4 "
+         "rho + 8 = 75.05221845696084): m = 11.052218456960844 < 16, W = (m(16 - m))/32 = "
+         "1.7088738278433613, W' = (8 - m)/16 = -0.19076365356005276. b = W/4 = "
+         "0.4272184569608403; bu = (W' * -16)/rho = 0.18208008785988117; bv = (W' * 5)/rho = "
+         "-0.056900027456212865."),
+    hand("pattern/ripples-border-32", "uu = 32 starts an odd cell: m = 0, s = -16 (m2 >= "
+         "32 takes the odd branch), the same values as pattern/ripples-border-tiny-negative.",
+         ["ripples", "period-boundary"], pa("ripples", 32.0, 21.0),
+         expect=bb(0.4272184569608403, 0.18208008785988117, -0.056900027456212865),
+         derivation="fmod(32, 64) = 32 >= 32: (0, 1), s = -16; then as "
+         "pattern/ripples-border-tiny-negative."),
+    hand("pattern/spheres-just-inside-rim", "q = 100.9375, just inside the cap's rim q > 100.",
+         ["spheres", "near-rim", "rounding"], pa("spheres", 27.0, 17.75),
+         expect=bb(0.04676564870506006, -1.0948797239455668, -0.17418541062770382),
+         derivation="s = 27 - 16 = 11, t = 17.75 - 16 = 1.75; q = (225 - 121) - 3.0625 = "
+         "100.9375 > 100; r = sqrt(q) = 10.04676564870506; b = r - 10 = 0.04676564870506006 "
+         "(exact); bu = -11/r = -1.0948797239455668; bv = -1.75/r = -0.17418541062770382."),
+    hand("pattern/dots-and-dimples-cup-just-inside-rim", "An even u cell and an odd v cell "
+         "give a dimple; q = 100.9375 just inside its rim.", ["dots_and_dimples", "near-rim",
+                                                              "rounding"],
+         pa("dots_and_dimples", 27.0, 49.75),
+         expect=bb(-0.04676564870506006, 1.0948797239455668, 0.17418541062770382),
+         derivation="cell(27) = (27, 0), s = 11; cell(49.75) = (17.75, 1), t = 1.75: parities "
+         "differ, cup. q = 100.9375, r = 10.04676564870506; b = 10 - r; bu = 11/r; bv = 1.75/r."),
+    hand("pattern/dots-and-dimples-cup-rim-exact", "The dimple's rim exactly: q = 100 is "
+         "not > 100, flat.", ["dots_and_dimples", "rim"], pa("dots_and_dimples", 27.0, 50.0),
+         expect=FLAT,
+         derivation="s = 11; cell(50) = (18, 1), t = 2; q = (225 - 121) - 4 = 100, not > 100."),
+    hand("pattern/waffle-floor-near-wall", "c = 7.5: still the pocket's flat floor (c < 8).",
+         ["waffle"], pa("waffle", 23.5, 16.0), expect=bb(-2.0, 0.0, 0.0),
+         derivation="s = 7.5, t = 0; c = max(7.5, 0) = 7.5 < 8: floor, b = -2."),
 ]
 
 
@@ -1248,6 +1334,24 @@ IMAGE = [
     hand("image-gradient/missing-edge", "A missing argument.", ["bad-input"],
          {"image": IMG, "u": 0, "v": 0, "scale": 1.0}, error="invalid_argument",
          derivation="edge is missing."),
+    hand("image-gradient/clamp-second-last-column", "A 4 x 1 ramp at u = 1: u + 1 = 2 is "
+         "the second-last column, read as is (not clamped).", ["clamp"],
+         ig({"width": 4, "height": 1, "channels": 1, "maxval": 255, "pixels": [0, 10, 20, 70]},
+            1, 0),
+         expect={"b": 0.0392156862745098, "bu": 0.0392156862745098, "bv": 0.0},
+         derivation="G = 255. g(2) - g(0) = 20 - 0 = 20; rows clamp to 0: g(1, 1) - g(1, -1) = "
+         "10 - 10 = 0. b = (10/255)*1 = fl(2/51); bu = (20/510)*1 = fl(2/51); bv = (0/510)*1 = 0."),
+    hand("image-gradient/int32-min-wrap", "u = INT32_MIN is accepted; u - 1 is computed in "
+         "wider integers.", ["wrap", "int32", "negative"],
+         ig({"width": 4, "height": 1, "channels": 1, "maxval": 255, "pixels": [0, 10, 20, 70]},
+            -2147483648, 0, edge="wrap"),
+         expect={"b": 0.0, "bu": -0.11764705882352941, "bv": 0.0},
+         derivation="floor_mod(-2^31, 4) = 0: g = 0, b = 0; u + 1 -> 1: 10; u - 1 = -2^31 - 1 "
+         "-> 3: 70; bu = (-60/510)*1 = fl(-2/17); one row: bv = (0/510)*1 = 0."),
+    hand("image-gradient/no-rows", "A 3 x 0 image has no height to sample either.",
+         ["degenerate"],
+         ig({"width": 3, "height": 0, "channels": 1, "maxval": 255, "pixels": []}, 0, 0),
+         error="degenerate", derivation="height = 0."),
 ]
 
 
@@ -1297,11 +1401,14 @@ NOTES = {
         "miss": "The pixel misses the surface: hit false, every other field null.",
         "params": "Non-default surface parameters.",
         "apex": "The cone's apex, which has no tangent plane: the spec takes the axis.",
+        "size-range": "A size parameter at an end of [2^-60, 2^60] (|height| <= 2^60), or one "
+                      "ulp beyond it.",
     },
     "pattern": {
         **COMMON,
         "cell-centre": "The centre of a pattern cell (or the pattern's centre).",
         "rim": "Exactly on a cap's rim: the test is strict (r2 > 100), so the rim is flat.",
+        "near-rim": "Just inside a cap's rim (100 < q <= 101): still raised.",
         "period-boundary": "On a cell or period border: which side the border belongs to.",
         "c-remainder": "C's % keeps the dividend's sign; Python's % does not.",
         "trunc": "C's (int) truncates toward zero; floor does not.",
