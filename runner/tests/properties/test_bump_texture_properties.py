@@ -75,15 +75,17 @@ def test_pattern_gradient_matches_finite_differences(impl, name, uu, vv):
     def b(u, v):
         return impl.value("bump.pattern", {"name": name, "uu": u, "vv": v})["b"]
     g = impl.value("bump.pattern", {"name": name, "uu": uu, "vv": vv})
-    h = 1e-4
+    h = 1e-6
     b0 = g["b"]
     for axis, want in ((0, g["bu"]), (1, g["bv"])):
         du, dv = (h, 0.0) if axis == 0 else (0.0, h)
         forward = (b(uu + du, vv + dv) - b0) / h
         backward = (b0 - b(uu - du, vv - dv)) / h
-        # smooth: the one-sided slopes differ by about h * b'' (b'' < 0.1 for these patterns: 1e-5);
-        # a crease, however shallow, differs by its full slope change
-        if abs(forward - backward) <= 1e-4:
+        # smooth: the one-sided slopes differ by about h * |b''| (|b''| <= 0.25 for ripples:
+        # 2.5e-7) plus rounding (~1e-9); a crease differs by its full slope change. A crease
+        # shallower than the 1e-5 threshold passes as smooth, and then its central difference
+        # is within half of it (5e-6) of either side: inside the tolerance below.
+        if abs(forward - backward) <= 1e-5:
             central = (forward + backward) / 2
             assert abs(central - want) <= 1e-5 * (1 + abs(want)), (name, uu, vv, axis, forward, backward, want)
 
@@ -149,7 +151,17 @@ def test_barycentric_weights_sum_to_one_and_reproduce_p(impl, args):
     if off_plane <= 1e-9 * scale:      # P in the plane: the weights rebuild it
         rebuilt = [w[0] * args["a"][i] + w[1] * args["b"][i] + w[2] * args["c"][i] for i in range(3)]
         cond = scale * scale / max(norm(plane_n), 1e-300)   # ill-conditioned for slivers
-        assert all(abs(rebuilt[i] - args["p"][i]) <= 1e-12 * scale * max(1.0, cond) for i in range(3))
+        # The Gram system's denominator m - q carries an error of a few ulps of m
+        # (spec/texture.md#triangle), so beta and gamma have relative error about
+        # eps * m / denom = eps / sin^2(angle at A): the square of the sliver's condition.
+        v0 = [args["b"][i] - args["a"][i] for i in range(3)]
+        v1 = [args["c"][i] - args["a"][i] for i in range(3)]
+        m = dot(v0, v0) * dot(v1, v1)
+        rel = 4 * 2.0 ** -52 * m / (m - dot(v0, v1) ** 2)
+        gram = 2 * rel * (abs(w[1]) * norm(v0) + abs(w[2]) * norm(v1))
+        # the weights rebuild P's projection onto the plane, off_plane away from P
+        assert all(abs(rebuilt[i] - args["p"][i]) <= 1e-12 * scale * max(1.0, cond) + gram + off_plane
+                   for i in range(3))
 
 
 @given(args_for("uv.sphere"))
