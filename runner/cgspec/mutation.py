@@ -61,7 +61,18 @@ def load_equivalents() -> list[dict]:
 
 def is_equivalent(eq: list[dict], module: str, diff: str) -> str | None:
     for e in eq:
-        if e["module"] == module and all(line in diff for line in e["diff_contains"]):
+        if (e["module"] == module and e.get("kind", "equivalent") == "equivalent"
+                and all(line in diff for line in e["diff_contains"])):
+            return e["reason"]
+    return None
+
+
+def unreached(eq: list[dict], module: str, diff: str) -> str | None:
+    """Why a survivor that is not proven equivalent has no vector: no input could be found
+    that tells it apart (kind "unreached"). It still counts against the score."""
+    for e in eq:
+        if (e["module"] == module and e.get("kind") == "unreached"
+                and all(line in diff for line in e["diff_contains"])):
             return e["reason"]
     return None
 
@@ -96,7 +107,8 @@ def summarize(module: str, session: Path) -> dict:
             counts["equivalent" if why else "survived"] += 1
             m = item["mutations"][0]
             survivors.append({"operator": m["operator_name"], "line": m["start_pos"][0],
-                              "equivalent": why, "diff": diff})
+                              "equivalent": why, "unreached": unreached(eq, module, diff),
+                              "diff": diff})
         else:
             counts[outcome] += 1
     return {"module": module, "counts": dict(counts), "survivors": survivors}
@@ -206,7 +218,8 @@ def main(argv: list[str] | None = None) -> int:
               f"score {100.0 * c['killed'] / judged if judged else 0.0:.1f}% "
               f"(killed / (killed + non-equivalent survivors))")
         for s in r["survivors"]:
-            tag = f"equivalent: {s['equivalent']}" if s["equivalent"] else "SURVIVED"
+            tag = (f"equivalent: {s['equivalent']}" if s["equivalent"] else
+                   f"SURVIVED, no input found: {s['unreached']}" if s["unreached"] else "SURVIVED")
             print(f"  line {s['line']} {s['operator']} — {tag}")
             for d in s["diff"].splitlines():
                 if d.startswith(("+", "-")) and not d.startswith(("+++", "---")):
