@@ -334,6 +334,21 @@ CASES: list[dict[str, Any]] = [
     hand("magic-pf", "'Pf' (PFM, floating point): bad_magic.", ["other-magic", "bad-magic"],
          b"Pf\n1 1\n-1.0\n", detail="bad_magic"),
 
+    hand("magic-two-bytes-p7", "The two bytes 'P7' and nothing else: two bytes are there, so the magic is "
+         "read and refused: bad_magic (truncated only when fewer than two bytes are there).",
+         ["other-magic", "bad-magic"], b"P7", detail="bad_magic"),
+    hand("colon-after-digits", "P5 SP 1 SP 1 SP 25: LF 0x00: ':' (0x3A) is the byte after '9' in ASCII but not a "
+         "digit, so maxval 25 is followed by ':', not whitespace: bad_header.", ["junk-terminator", "bad-header"],
+         b"P5 1 1 25:\n\x00", detail="bad_header"),
+    hand("plain-long-no-final-newline", "P2 LF 200 SP 1 LF 255 LF, then 199 times '7 ' and a last '7' with no "
+         "whitespace after it, 412 bytes in all: the data ends right after the 200th number: truncated. (Long "
+         "enough that offsets are not small integers.)", ["plain", "gray", "no-final-newline", "truncated"],
+         b"P2\n200 1\n255\n" + b"7 " * 199 + b"7", detail="truncated"),
+    hand("plain-long-comment-to-end", "P2 LF 200 SP 1 LF 255 LF, 150 times '7 ', then '# the rest is gone' "
+         "with no line end: the comment runs to the end of the data after 150 of the 200 samples: truncated.",
+         ["plain", "gray", "comment", "truncated"],
+         b"P2\n200 1\n255\n" + b"7 " * 150 + b"# the rest is gone", detail="truncated"),
+
     # ---- the data argument --------------------------------------------------------------
     hand("base64-empty", "data \"\" is zero bytes: malformed, truncated.", ["base64", "truncated"],
          args={"data": ""}, detail="truncated"),
