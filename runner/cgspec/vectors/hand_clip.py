@@ -762,6 +762,14 @@ LIANG_BARSKY = [
         derivation="dx = -1 - -0.0 = -1, dy = 0.0. left p=1 q=-0.0: t = -0.0: replace_v1, t1 = -0.0. right p=-1 q=1: "
         "t = -1, not > t1 = -0.0 nor > t0: no change. bottom p=-0.0 q=0.5, top p=0.0 q=0.5: no change. "
         "p1 = [xmin, clamp(0.5 + -0.0*0.0)] = [0.0, 0.5]; p0 unclipped: [-0.0, 0.5]."),
+    _lb("negative-zero-on-xmax-zero", "(-0.0,-0.5)-(-0.5,-0.5) in [-1,0]x[-1,0]: p0 lies on the right edge "
+        "x = xmax = +0.0 with x = -0.0; it is unclipped, and clamping it into [xmin, xmax] keeps -0.0 (-0.0 > 0.0 "
+        "is false).", ["negative-zero", "edge-touch"], [-0.0, -0.5], [-0.5, -0.5],
+        {"xmin": -1.0, "ymin": -1.0, "xmax": 0.0, "ymax": 0.0},
+        lb(0.0, 1.0, None, None, [-0.0, -0.5], [-0.5, -0.5]),
+        derivation="dx = -0.5 - -0.0 = -0.5, dy = 0.0. left p=0.5 q=-0.0+1=1: t=2, not < t1. right p=-0.5 "
+        "q=0.0-(-0.0)=0.0: t = -0.0, not > t0 = 0.0. bottom p=-0.0 q=0.5, top p=0.0 q=0.5: no change. Both "
+        "unclipped: p0 = [clamp(-0.0, -1, 0.0), clamp(-0.5, -1, 0)] = [-0.0, -0.5]; p1 = [-0.5, -0.5]."),
     _lb("ulp-inside-corner", "(-1+u,1)-(1+u,-1) in C4, u = 2^-52: one ulp inside the corner (0,0): accepted, "
         "(0,u)-(u,0), the exact answer.", ["ulp-inside", "corner"],
         [-0.9999999999999998, 1.0], [1.0000000000000002, -1.0], C4,
