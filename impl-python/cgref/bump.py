@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Any, Optional
 
 from .errors import degenerate, invalid, out_of_range
-from .numerics import INT32_MAX, INT32_MIN, c_rem, floor_mod, trunc_int32
+from .numerics import INT32_MAX, INT32_MIN, all_finite, c_rem, floor_mod, trunc_int32
 from .texture import Image, check_image
 from .vec3 import Vec3, cross, dot
 
@@ -43,13 +43,9 @@ PARAM_DEFAULTS = {
 
 # spec/bump.md#vectors, #overflow ----------------------------------------------------------
 
-def _finite(*values: float) -> bool:
-    return all(math.isfinite(v) for v in values)
-
-
 def fin(v: Vec3, what: str) -> Vec3:
     """An intermediate that is +-inf or NaN is out_of_range (spec/bump.md#overflow)."""
-    if not _finite(*v):
+    if not all_finite(*v):
         raise out_of_range(f"{what} overflows binary64")
     return v
 
@@ -83,7 +79,7 @@ def _neg(v: Vec3) -> Vec3:
 
 
 def _check_vec(v: Vec3, name: str) -> None:
-    if not _finite(*v):
+    if not all_finite(*v):
         raise invalid(f"{name} has a non-finite component")
 
 

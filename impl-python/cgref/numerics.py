@@ -10,6 +10,11 @@ INT32_MIN = -2147483648
 INT32_MAX = 2147483647
 
 
+def all_finite(*values: float) -> bool:
+    """Every value is neither NaN nor infinite."""
+    return all(math.isfinite(x) for x in values)
+
+
 def clamp(v: float, lo: float, hi: float) -> float:
     """`lo if v < lo else (hi if v > hi else v)`: written out so the zero kept is pinned."""
     if v < lo:

@@ -7,7 +7,7 @@ import math
 
 from . import vec3
 from .errors import invalid, out_of_range, degenerate
-from .numerics import clamp, trunc_int32
+from .numerics import all_finite, clamp, trunc_int32
 from .texture import check_dim
 from .vec3 import Vec3
 
@@ -23,12 +23,8 @@ VARIANTS = ("lecture", "atan2")
 Point2 = tuple[float, float]
 
 
-def _finite(*values: float) -> bool:
-    return all(math.isfinite(x) for x in values)
-
-
 def _require_finite(name: str, *values: float) -> None:
-    if not _finite(*values):
+    if not all_finite(*values):
         raise invalid(f"{name} has a non-finite component")
 
 
@@ -41,7 +37,7 @@ def plane_basis(n: Vec3, p0: Vec3, p1: Vec3) -> dict:
     nn = vec3.dot(n, n)
     d = vec3.sub(p1, p0)
     dd = vec3.dot(d, d)
-    if not _finite(nn, *d, dd):
+    if not all_finite(nn, *d, dd):
         raise out_of_range("|n|^2, p1 - p0 or |p1 - p0|^2 overflows binary64")
     if nn < MIN_NORMAL:                # also the zero test
         raise degenerate("zero (or subnormal-length) normal")
@@ -69,7 +65,7 @@ def plane_coords(p: Vec3, p0: Vec3, u: Vec3, v: Vec3) -> tuple[float, float]:
     for name, x in (("p", p), ("p0", p0), ("u", u), ("v", v)):
         _require_finite(name, *x)
     d = vec3.sub(p, p0)
-    if not _finite(*d):
+    if not all_finite(*d):
         raise out_of_range("p - p0 overflows binary64")
     uu = vec3.dot(u, u)
     vv = vec3.dot(v, v)
@@ -79,7 +75,7 @@ def plane_coords(p: Vec3, p0: Vec3, u: Vec3, v: Vec3) -> tuple[float, float]:
         raise degenerate("u, v are not an orthonormal basis")
     a = vec3.dot(d, u)                 # drops the normal component: off-plane P projects
     b = vec3.dot(d, v)
-    if not _finite(a, b):
+    if not all_finite(a, b):
         raise out_of_range("a plane coordinate overflows binary64")
     return (a, b)
 
@@ -100,7 +96,7 @@ def triangle(a: Vec3, b: Vec3, c: Vec3, p: Vec3, ta: Point2, tb: Point2, tc: Poi
     m = d00 * d11
     q = d01 * d01
     denom = m - q                      # |v0 x v1|^2 (Lagrange's identity)
-    if not _finite(*v0, *v1, *v2, d00, d01, d11, d20, d21, m, q, denom):
+    if not all_finite(*v0, *v1, *v2, d00, d01, d11, d20, d21, m, q, denom):
         raise out_of_range("a triangle intermediate overflows binary64")
     if denom <= SIN2_MIN * m or denom < MIN_NORMAL:   # squared sine of the angle at A
         raise degenerate("zero-area triangle")
@@ -110,7 +106,7 @@ def triangle(a: Vec3, b: Vec3, c: Vec3, p: Vec3, ta: Point2, tb: Point2, tc: Poi
     b0 = (1.0 - b1) - b2
     s = (b0 * ta[0] + b1 * tb[0]) + b2 * tc[0]
     t = (b0 * ta[1] + b1 * tb[1]) + b2 * tc[1]
-    if not _finite(b0, b1, b2, s, t):
+    if not all_finite(b0, b1, b2, s, t):
         raise out_of_range("a barycentric coordinate or uv overflows binary64")
     inside = b0 >= 0 and b1 >= 0 and b2 >= 0     # closed triangle; -0.0 >= 0 holds
     return {"bary": (b0, b1, b2), "uv": (s, t), "inside": inside}
@@ -128,7 +124,7 @@ def sphere(center: Vec3, radius: float, point: Vec3, width: int, height: int, va
         raise invalid("variant must be lecture or atan2")
     dx, dy, dz = vec3.sub(point, center)
     s = vec3.dot((dx, dy, dz), (dx, dy, dz))
-    if not _finite(dx, dy, dz, s):
+    if not all_finite(dx, dy, dz, s):
         raise out_of_range("point - center or its square overflows binary64")
     if not radius > 0:
         raise degenerate("radius must be positive")

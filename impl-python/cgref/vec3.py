@@ -42,6 +42,3 @@ def normalize(a: Vec3) -> Vec3:
     """div(a, norm(a)); the caller checks for a zero or overflowing length first."""
     return div(a, norm(a))
 
-
-def finite(a: Vec3) -> bool:
-    return math.isfinite(a[0]) and math.isfinite(a[1]) and math.isfinite(a[2])
