@@ -10,7 +10,7 @@ import shutil
 import subprocess
 
 import pytest
-from hypothesis import assume, given, strategies as st
+from hypothesis import assume, example, given, strategies as st
 
 from cgspec.strategies import ORTHONORMAL_PAIRS, PATTERNS, args_for, ppm_bytes
 
@@ -68,6 +68,7 @@ def test_apply_returns_unit_vectors(impl, n, du, dv, bu, bv):
 
 @given(st.sampled_from([p for p in PATTERNS if p != "dimples"]),
        st.floats(-200, 200, allow_nan=False), st.floats(-200, 200, allow_nan=False))
+@example(name="ripples", uu=0.0, vv=16.0625)     # long profile: a shallow crease at a cell border
 def test_pattern_gradient_matches_finite_differences(impl, name, uu, vv):
     """Where the height is smooth (the forward and backward differences agree: no crease, rim or
     cell border between them), the central difference converges to the analytic gradient.
@@ -136,6 +137,11 @@ def test_plane_coords_inverts_the_plane_equation(impl, uv, p0, a, b):
 
 
 @given(args_for("uv.triangle"))
+# long profile: a sliver (the Gram system's error), and a P off the plane by 9.9e-9
+@example(args={"a": [1.0, 0.0, 0.0], "b": [-1.0, 0.0, 0.0], "c": [0.0, 1e-05, 0.0], "p": [0.0, 1.0, 0.0],
+               "ta": [0.0, 0.0], "tb": [0.0, 0.0], "tc": [0.0, 0.0]})
+@example(args={"a": [0.0, 0.0, 1.0], "b": [-1.0, 0.0, 0.0], "c": [0.0, 5.960464477539063e-08, -11.0],
+               "p": [1.0, 0.0, 0.0], "ta": [0.0, 0.0], "tb": [0.0, 0.0], "tc": [0.0, 0.0]})
 def test_barycentric_weights_sum_to_one_and_reproduce_p(impl, args):
     assume(all(isinstance(c, float) for k in ("a", "b", "c", "p") for c in args[k]))
     r = impl.value("uv.triangle", args)
