@@ -36,12 +36,21 @@ def cosmic_ray(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([str(exe), *args], cwd=WORK, text=True, capture_output=True)
 
 
-def prepare(module: str, ops: list[str], timeout: float) -> tuple[Path, Path]:
-    tree = WORK / "tree"
+def copy_package(tree: Path) -> None:
+    """A fresh copy of impl-python's cgref package under tree/ (mutants never touch the source)."""
     if tree.exists():
         shutil.rmtree(tree)
     shutil.copytree(ROOT / "impl-python" / "cgref", tree / "cgref",
                     ignore=shutil.ignore_patterns("__pycache__"))
+
+
+def session_path(module: str) -> Path:
+    return WORK / f"{Path(module).stem}.sqlite"
+
+
+def prepare(module: str, ops: list[str], timeout: float) -> tuple[Path, Path]:
+    tree = WORK / "tree"
+    copy_package(tree)
     op_args = " ".join(f"--op '{g}'" for g in ops)
     command = f"{sys.executable} -m cgspec.mutation check --tree {tree} {op_args}"
     config = WORK / f"{Path(module).stem}.toml"
@@ -52,29 +61,23 @@ def prepare(module: str, ops: list[str], timeout: float) -> tuple[Path, Path]:
         "excluded-modules = []\n"
         f"test-command = {json.dumps(command)}\n"
         "[cosmic-ray.distributor]\nname = \"local\"\n")
-    return config, WORK / f"{Path(module).stem}.sqlite"
+    return config, session_path(module)
 
 
 def load_equivalents() -> list[dict]:
     return json.loads(EQUIVALENTS.read_text()) if EQUIVALENTS.exists() else []
 
 
-def is_equivalent(eq: list[dict], module: str, diff: str) -> str | None:
+def recorded(eq: list[dict], module: str, diff: str, kind: str = "equivalent") -> str | None:
+    """The reason recorded for a survivor of this kind: "equivalent" (an equivalent program,
+    left out of the score) or "unreached" (not proven equivalent, but no input could be found
+    that tells it apart; it still counts against the score)."""
     for e in eq:
-        if (e["module"] == module and e.get("kind", "equivalent") == "equivalent"
+        if (e["module"] == module and e.get("kind", "equivalent") == kind
                 and all(line in diff for line in e["diff_contains"])):
             return e["reason"]
     return None
 
-
-def unreached(eq: list[dict], module: str, diff: str) -> str | None:
-    """Why a survivor that is not proven equivalent has no vector: no input could be found
-    that tells it apart (kind "unreached"). It still counts against the score."""
-    for e in eq:
-        if (e["module"] == module and e.get("kind") == "unreached"
-                and all(line in diff for line in e["diff_contains"])):
-            return e["reason"]
-    return None
 
 
 def run_module(module: str, ops: list[str], timeout: float) -> dict:
@@ -103,11 +106,11 @@ def summarize(module: str, session: Path) -> dict:
         outcome = result.get("test_outcome") or result.get("worker_outcome")
         if outcome == "survived":
             diff = result.get("diff") or ""
-            why = is_equivalent(eq, module, diff)
+            why = recorded(eq, module, diff)
             counts["equivalent" if why else "survived"] += 1
             m = item["mutations"][0]
             survivors.append({"operator": m["operator_name"], "line": m["start_pos"][0],
-                              "equivalent": why, "unreached": unreached(eq, module, diff),
+                              "equivalent": why, "unreached": recorded(eq, module, diff, "unreached"),
                               "diff": diff})
         else:
             counts[outcome] += 1
@@ -149,16 +152,15 @@ def recheck(module: str, ops: list[str]) -> list[tuple[dict, str]]:
     """Each non-equivalent survivor of the module's last session, re-applied (patch) to a
     fresh copy of today's package and judged against today's vectors: the quick loop after
     adding vectors for survivors. A mutant whose code is gone no longer applies."""
-    survivors = [x for x in summarize(module, WORK / f"{Path(module).stem}.sqlite")["survivors"]
+    survivors = [x for x in summarize(module, session_path(module))["survivors"]
                  if not x["equivalent"]]
+    tree = WORK / "recheck"
+    copy_package(tree)
+    target = tree / "cgref" / module
     out = []
     for x in survivors:
-        tree = WORK / "recheck"
-        if tree.exists():
-            shutil.rmtree(tree)
-        shutil.copytree(ROOT / "impl-python" / "cgref", tree / "cgref",
-                        ignore=shutil.ignore_patterns("__pycache__"))
-        p = subprocess.run(["patch", "-s", "-p0", "-F0", str(tree / "cgref" / module)],
+        shutil.copyfile(ROOT / "impl-python" / "cgref" / module, target)   # undo the last mutant
+        p = subprocess.run(["patch", "-s", "-p0", "-F0", str(target)],
                            input=_body(x["diff"]), text=True, capture_output=True)
         if p.returncode != 0:
             out.append((x, "no longer applies"))
@@ -207,7 +209,7 @@ def main(argv: list[str] | None = None) -> int:
             left = sum(v == "SURVIVED" for _, v in verdicts)
             print(f"{module}: {len(verdicts)} survivors rechecked, {left} still survive")
             continue
-        r = (summarize(module, WORK / f"{Path(module).stem}.sqlite") if a.report
+        r = (summarize(module, session_path(module)) if a.report
              else run_module(module, ops, a.timeout))
         results.append(r)
         c = Counter(r["counts"])

@@ -27,6 +27,10 @@ def norm(a):
     return math.sqrt(dot(a, a))
 
 
+def cross(a, b):
+    return [a[(i + 1) % 3] * b[(i + 2) % 3] - a[(i + 2) % 3] * b[(i + 1) % 3] for i in range(3)]
+
+
 # --- bump ---------------------------------------------------------------------------------
 
 @given(vec, vec, moderate, moderate, st.sampled_from(["lecture", "unit"]))
@@ -150,18 +154,15 @@ def test_barycentric_weights_sum_to_one_and_reproduce_p(impl, args):
     w = r["bary"]
     assert abs(w[0] + w[1] + w[2] - 1.0) <= 1e-12 * (1 + sum(map(abs, w)))
     scale = max(1.0, *(abs(c) for k in ("a", "b", "c") for c in args[k]))
-    plane_n = [(args["b"][(i + 1) % 3] - args["a"][(i + 1) % 3]) * (args["c"][(i + 2) % 3] - args["a"][(i + 2) % 3])
-               - (args["b"][(i + 2) % 3] - args["a"][(i + 2) % 3]) * (args["c"][(i + 1) % 3] - args["a"][(i + 1) % 3])
-               for i in range(3)]
-    off_plane = abs(dot(plane_n, [args["p"][i] - args["a"][i] for i in range(3)])) / max(norm(plane_n), 1e-300)
+    v0, v1, v2 = ([args[k][i] - args["a"][i] for i in range(3)] for k in ("b", "c", "p"))
+    plane_n = cross(v0, v1)
+    off_plane = abs(dot(plane_n, v2)) / max(norm(plane_n), 1e-300)
     if off_plane <= 1e-9 * scale:      # P in the plane: the weights rebuild it
         rebuilt = [w[0] * args["a"][i] + w[1] * args["b"][i] + w[2] * args["c"][i] for i in range(3)]
         cond = scale * scale / max(norm(plane_n), 1e-300)   # ill-conditioned for slivers
         # The Gram system's denominator m - q carries an error of a few ulps of m
         # (spec/texture.md#triangle), so beta and gamma have relative error about
         # eps * m / denom = eps / sin^2(angle at A): the square of the sliver's condition.
-        v0 = [args["b"][i] - args["a"][i] for i in range(3)]
-        v1 = [args["c"][i] - args["a"][i] for i in range(3)]
         m = dot(v0, v0) * dot(v1, v1)
         rel = 4 * 2.0 ** -52 * m / (m - dot(v0, v1) ** 2)
         gram = 2 * rel * (abs(w[1]) * norm(v0) + abs(w[2]) * norm(v1))
