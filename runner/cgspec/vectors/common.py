@@ -22,9 +22,9 @@ def enc(value: Any) -> Any:
 
 
 def hand(id: str, description: str, flags: list[str] | tuple[str, ...], args: dict[str, Any], *,
-         expect: Any = None, error: str | None = None, derivation: str | None = None,
-         acceptable: list[Any] | None = None) -> dict[str, Any]:
-    """A hand case: the expected value (or error) typed in by whoever worked it out."""
+         expect: Any = None, error: str | None = None, detail: str | None = None,
+         derivation: str | None = None, acceptable: list[Any] | None = None) -> dict[str, Any]:
+    """A hand case: the expected value (or error, with its detail) typed in by whoever worked it out."""
     c: dict[str, Any] = {"id": id, "description": description}
     if flags:
         c["flags"] = list(flags)
@@ -34,6 +34,8 @@ def hand(id: str, description: str, flags: list[str] | tuple[str, ...], args: di
     c["args"] = args
     if error is not None:
         c["expect_error"] = error
+        if detail is not None:
+            c["expect_detail"] = detail
     else:
         c["expect"] = expect
     if acceptable:

@@ -15,6 +15,8 @@ from __future__ import annotations
 import base64
 from typing import Any
 
+from . import common
+
 
 def b64(data: bytes) -> str:
     return base64.b64encode(data).decode("ascii")
@@ -27,18 +29,16 @@ def img(width: int, height: int, channels: int, maxval: int, pixels: list[int]) 
 def hand(name: str, description: str, flags: list[str], data: bytes | None = None, *,
          expect: dict[str, Any] | None = None, detail: str | None = None,
          invalid: bool = False, args: dict[str, Any] | None = None) -> dict[str, Any]:
-    c: dict[str, Any] = {"id": f"ppm/{name}", "description": description, "flags": flags,
-                         "provenance": "hand"}
-    c["args"] = args if args is not None else {"data": b64(data if data is not None else b"")}
+    """A ppm.decode hand case: literal bytes in, an image, `malformed` with its detail, or
+    (a bad data argument) `invalid_argument` out."""
+    if args is None:
+        args = {"data": b64(data if data is not None else b"")}
     if invalid:
-        c["expect_error"] = "invalid_argument"
-    elif detail is not None:
-        c["expect_error"] = "malformed"
-        c["expect_detail"] = detail
-    else:
-        assert expect is not None
-        c["expect"] = expect
-    return c
+        return common.hand(f"ppm/{name}", description, flags, args, error="invalid_argument")
+    if detail is not None:
+        return common.hand(f"ppm/{name}", description, flags, args, error="malformed", detail=detail)
+    assert expect is not None
+    return common.hand(f"ppm/{name}", description, flags, args, expect=expect)
 
 
 ABC = [65, 66, 67]

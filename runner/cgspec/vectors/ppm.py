@@ -21,7 +21,6 @@ pins Pillow; netpbm is Debian bookworm's 2:11.01.00-2) writes the same bytes.
 
 from __future__ import annotations
 
-import base64
 import io
 import json
 import random
@@ -31,6 +30,7 @@ from typing import Any, Callable
 
 from ..oracle import ppm as oracle
 from . import hand_ppm
+from .hand_ppm import b64
 from ..paths import CASES
 from .common import write_case_file
 
@@ -82,10 +82,6 @@ NOTES: dict[str, str] = {
 
 SEED = 7301
 WS_BYTES = b" \t\n\x0b\x0c\r"
-
-
-def b64(data: bytes) -> str:
-    return base64.b64encode(data).decode("ascii")
 
 
 def oracle_case(name: str, description: str, flags: list[str], args: dict[str, Any]) -> dict[str, Any]:
