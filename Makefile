@@ -1,7 +1,9 @@
-# cgspec: the entry point for people and CI. `make test` on a fresh Debian machine installs
-# what is missing (apt packages, a venv with pinned pip packages, cargo crates), builds the
-# three reference implementations, runs their native tests, validates the vectors, tests
-# the runner and runs the conformance matrix. Every step is idempotent and quick when done.
+# cgspec: the entry point for people and CI (`make help` lists every target). `make test` on a
+# fresh Debian machine installs what is missing (apt packages, a venv with pinned pip packages,
+# cargo crates, the npm packages of the report test), builds the three reference
+# implementations, runs their native tests, validates the vectors, tests the runner, the
+# grader and the HTML report, and runs the conformance matrix. Every step is idempotent and
+# quick when done.
 
 SHELL      := /bin/bash
 .SHELLFLAGS := -eu -o pipefail -c
@@ -12,96 +14,99 @@ STAMP      := $(VENV)/.installed
 CPP_BUILD  := build/cpp
 CARGO      ?= cargo
 RUST_MANIFEST := impl-rust/Cargo.toml
-APT_PACKAGES := cmake ninja-build g++ nlohmann-json3-dev libgtest-dev
+# The C++ build and its tests; netpbm's programs write some of the PPM vectors (vectors-check).
+APT_PACKAGES := cmake ninja-build g++ nlohmann-json3-dev libgtest-dev netpbm
 SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 IMPLS      := --impl python --impl cpp --impl rust
 
 .PHONY: help setup apt-deps venv build build-cpp build-rust test test-python test-cpp test-rust \
         test-runner test-properties validate conformance vectors vectors-check fuzz fuzz-ci clean
 
-help:
-	@echo "make test         every language's tests, vector validation, runner tests, conformance"
-	@echo "make conformance  build the three implementations and print the op x implementation matrix"
-	@echo "make vectors      regenerate the oracle-generated vector files"
-	@echo "make fuzz         long differential fuzzing and property runs (not part of make test)"
-	@echo "make clean        remove build output (keeps the venv)"
-
-# --- setup ----------------------------------------------------------------------------
-apt-deps:
-	@missing=$$(for p in $(APT_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+# $(call apt_install,PACKAGE[:COMMAND] ...): apt-get install the packages that are missing, with
+# one `apt-get update` and only when something is missing. A package is there if dpkg has it
+# or, given as PACKAGE:COMMAND, if COMMAND is on the PATH (a JDK or node from elsewhere).
+define apt_install
+	@missing=$$(for spec in $(1); do p=$${spec%%:*}; c=$${spec#*:}; \
+	  { [ "$$c" != "$$spec" ] && command -v $$c >/dev/null; } || dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
 	if [ -n "$$missing" ]; then \
-	  echo "installing apt packages: $$missing"; \
+	  echo "installing apt packages:" $$missing; \
 	  $(SUDO) apt-get update -qq && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
 	fi
+endef
+
+help: ## this list: every target and what it does
+	@grep -hE '^[a-z][a-z0-9_-]*:.*## ' $(MAKEFILE_LIST) | \
+	  sed -E 's/^([^:]+):.*## (.*)$$/\1\t\2/' | awk -F'\t' '{ printf "  make %-15s %s\n", $$1, $$2 }'
+
+# --- setup ----------------------------------------------------------------------------
+apt-deps: ## install the apt packages of the C++ build and netpbm (checks that cargo is there)
+	$(call apt_install,$(APT_PACKAGES))
 	@command -v $(CARGO) >/dev/null || { echo "cargo not found: install Rust (rustup) first"; exit 1; }
 
+# The venv, rebuilt when a requirements or package file changes.
 $(STAMP): requirements.txt runner/pyproject.toml impl-python/pyproject.toml
 	python3 -m venv $(VENV)
 	$(VENV)/bin/pip install -q --disable-pip-version-check -r requirements.txt
 	$(VENV)/bin/pip install -q --disable-pip-version-check --no-deps -e runner -e impl-python
 	touch $@
 
-venv: $(STAMP)
+venv: $(STAMP) ## the .venv: pinned requirements.txt, runner and impl-python installed editable
 
-setup: apt-deps venv
+setup: apt-deps venv ## apt packages and the venv
 
 # --- build ----------------------------------------------------------------------------
-build: build-cpp build-rust
+build: build-cpp build-rust ## build the C++ and Rust references (release)
 
 $(CPP_BUILD)/build.ninja: impl-cpp/CMakeLists.txt | apt-deps
 	cmake -S impl-cpp -B $(CPP_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
 
-build-cpp: apt-deps $(CPP_BUILD)/build.ninja
+build-cpp: apt-deps $(CPP_BUILD)/build.ninja ## CMake + Ninja build of impl-cpp in build/cpp
 	cmake --build $(CPP_BUILD) -j2
 
-build-rust: apt-deps
+build-rust: apt-deps ## cargo build --release of impl-rust
 	$(CARGO) build --release --quiet --manifest-path $(RUST_MANIFEST)
 
 # --- tests ----------------------------------------------------------------------------
-test: test-python test-cpp test-rust validate vectors-check test-runner conformance test-properties fuzz-ci
+test: test-python test-cpp test-rust validate vectors-check test-runner conformance test-properties fuzz-ci test-grade test-report ## what CI runs: every test below, installing what is missing
 
-test-python: venv
+test-python: venv ## pytest of impl-python (unit tests and every vector in-process)
 	$(PY) -m pytest -q impl-python/tests
 
-test-cpp: build-cpp
+test-cpp: build-cpp ## GoogleTest of impl-cpp through ctest (every vector in-process)
 	ctest --test-dir $(CPP_BUILD) --output-on-failure -j2
 
-test-rust: build-rust
+test-rust: build-rust ## cargo test of impl-rust (every vector in-process)
 	$(CARGO) test --release --quiet --manifest-path $(RUST_MANIFEST)
 
-validate: venv
+validate: venv ## cgspec validate: every vector file against the schemas and the op catalogue
 	$(CGSPEC) validate
 
-test-runner: venv
+test-runner: venv ## pytest of the runner (oracles, generators, runner, grader; no properties)
 	$(PY) -m pytest -q runner/tests --ignore=runner/tests/properties
 
-# Invariants, through the protocol, against the three references (bounded, deterministic profile).
-test-properties: venv build
+test-properties: venv build ## invariants through the protocol on the three references (bounded profile)
 	CGSPEC_PROFILE=ci $(PY) -m pytest -q runner/tests/properties
 
-# Differential fuzzing across the three references: a short run for CI, a long one by hand.
-fuzz-ci: venv build
+fuzz-ci: venv build ## a short differential fuzzing run across the three references
 	$(CGSPEC) fuzz $(IMPLS) --profile ci
 
-# The long profile: properties and differential fuzzing, for FUZZ_MINUTES-ish (see the closing notes).
-fuzz: venv build
+fuzz: venv build ## the long profile (over an hour): properties and differential fuzzing
 	CGSPEC_PROFILE=long $(PY) -m pytest -q runner/tests/properties
 	$(CGSPEC) fuzz $(IMPLS) --profile long
 
-conformance: venv build
+conformance: venv build ## build the three references, run every vector on each, print the matrix
 	$(CGSPEC) run $(IMPLS) --quiet --max-failures 10
 
 # --- vectors --------------------------------------------------------------------------
 VECTOR_AREAS := $(patsubst runner/cgspec/vectors/hand_%.py,%,$(wildcard runner/cgspec/vectors/hand_*.py))
 
-vectors: venv
+vectors: venv apt-deps ## regenerate the generated vector files in cases/ (deterministic)
 	@for area in $(VECTOR_AREAS); do echo "generating $$area"; $(PY) -m cgspec.vectors.$$area; done
 
-# The committed oracle vectors must be exactly what the generators write.
-vectors-check: vectors
+vectors-check: vectors ## make vectors, then fail if cases/ differs from what is committed
 	@git diff --exit-code --stat -- cases/ || { echo "cases/ differs from what the generators write: run make vectors and commit"; exit 1; }
 
-clean:
+clean: ## remove build output (keeps the venv)
 	rm -rf build impl-rust/target
 
 # --- fuzzing the PPM decoders (spec/ppm.md#porting) -------------------------------------
@@ -113,9 +118,6 @@ clean:
 # machine it installs clang with its libFuzzer and sanitizer runtimes (apt: clang,
 # libclang-rt-14-dev) and cargo-fuzz (crates.io); cargo-fuzz needs nightly Rust: the
 # rustup nightly toolchain when there is one, else stable with RUSTC_BOOTSTRAP=1.
-# The PPM vector generator runs netpbm's programs, so apt-deps installs netpbm too.
-APT_PACKAGES += netpbm
-vectors: apt-deps
 
 FUZZ_SECONDS  ?= 600
 FUZZ_DIR      := build/fuzz
@@ -127,17 +129,13 @@ FUZZ_FLAGS     = -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -timeout=1
 
 .PHONY: fuzz-ppm fuzz-ppm-deps fuzz-ppm-seeds fuzz-ppm-cpp fuzz-ppm-rust
 
-fuzz-ppm: fuzz-ppm-cpp fuzz-ppm-rust
+fuzz-ppm: fuzz-ppm-cpp fuzz-ppm-rust ## libFuzzer and cargo-fuzz on the PPM decoders, FUZZ_SECONDS each
 
-fuzz-ppm-deps: apt-deps
-	@missing=$$(for p in $(FUZZ_APT); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
-	if [ -n "$$missing" ]; then \
-	  echo "installing apt packages: $$missing"; \
-	  $(SUDO) apt-get update -qq && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
-	fi
+fuzz-ppm-deps: apt-deps ## clang with libFuzzer and sanitizers, cargo-fuzz
+	$(call apt_install,$(FUZZ_APT))
 	@command -v cargo-fuzz >/dev/null || $(CARGO) install cargo-fuzz --locked
 
-fuzz-ppm-seeds: venv
+fuzz-ppm-seeds: venv ## the fuzz seed corpus (every input of cases/ppm/decode.json) and dictionary
 	@mkdir -p $(FUZZ_DIR)/seeds_ppm $(FUZZ_DIR)/corpus_ppm_cpp $(FUZZ_DIR)/corpus_ppm_rust \
 	  $(FUZZ_DIR)/artifacts_cpp $(FUZZ_DIR)/artifacts_rust
 	@$(PY) -c 'from cgspec.vectors.ppm import write_fuzz_seeds; write_fuzz_seeds("$(FUZZ_DIR)/seeds_ppm")'
@@ -145,13 +143,13 @@ fuzz-ppm-seeds: venv
 	  '"255"' '"256"' '"65535"' '"65536"' '"4096"' '"16777216"' '"16777217"' '"0"' '"="' '"=="' \
 	  > $(FUZZ_DIR)/ppm.dict
 
-fuzz-ppm-cpp: fuzz-ppm-deps fuzz-ppm-seeds
+fuzz-ppm-cpp: fuzz-ppm-deps fuzz-ppm-seeds ## the C++ libFuzzer target (ASan + UBSan)
 	clang++ $(FUZZ_CXXFLAGS) -Iimpl-cpp/include -Iimpl-cpp/driver impl-cpp/fuzz/fuzz_ppm.cpp \
 	  impl-cpp/src/ppm.cpp impl-cpp/driver/wire_ppm.cpp -o $(FUZZ_DIR)/fuzz_ppm
 	$(FUZZ_DIR)/fuzz_ppm $(FUZZ_FLAGS) -artifact_prefix=$(FUZZ_DIR)/artifacts_cpp/ \
 	  $(FUZZ_DIR)/corpus_ppm_cpp $(FUZZ_DIR)/seeds_ppm 2>&1 | tee $(FUZZ_DIR)/fuzz_ppm_cpp.log | grep -v '^#[0-9]*.*\(REDUCE\|NEW\)'
 
-fuzz-ppm-rust: fuzz-ppm-deps fuzz-ppm-seeds
+fuzz-ppm-rust: fuzz-ppm-deps fuzz-ppm-seeds ## the Rust cargo-fuzz target
 	cd impl-rust/fuzz && $(FUZZ_CARGO) fuzz run fuzz_ppm $(CURDIR)/$(FUZZ_DIR)/corpus_ppm_rust \
 	  $(CURDIR)/$(FUZZ_DIR)/seeds_ppm -- $(FUZZ_FLAGS) -artifact_prefix=$(CURDIR)/$(FUZZ_DIR)/artifacts_rust/ \
 	  2>&1 | tee $(CURDIR)/$(FUZZ_DIR)/fuzz_ppm_rust.log | grep -v '^#[0-9]*.*\(REDUCE\|NEW\)'
@@ -167,34 +165,26 @@ fuzz-ppm-rust: fuzz-ppm-deps fuzz-ppm-seeds
 REPORT_DIR := build/report
 HTML_TEST  := runner/tests/html
 
+GRADE_APT  := default-jdk-headless:javac maven:mvn
+REPORT_APT := chromium nodejs:node npm:npm
+
 .PHONY: test-grade test-report grade-demo grade-deps report-deps
-test: test-grade test-report
 
-grade-deps: apt-deps
-	@missing=""; command -v javac >/dev/null || missing="$$missing default-jdk-headless"; \
-	command -v mvn >/dev/null || missing="$$missing maven"; \
-	if [ -n "$$missing" ]; then \
-	  echo "installing apt packages:$$missing"; \
-	  $(SUDO) apt-get update -qq && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
-	fi
+grade-deps: apt-deps ## a JDK and Maven, for the Java starter kit
+	$(call apt_install,$(GRADE_APT))
 
-test-grade: venv build grade-deps
+test-grade: venv build grade-deps ## the grading suite: rubrics, formats, sandbox limits, the four kits, the demo
 	CGSPEC_SLOW=1 $(PY) -m pytest -q runner/tests/grade
 
-grade-demo: venv build
+grade-demo: venv build ## scaffold and grade a kit, the references and a broken program (build/grade-demo)
 	$(PY) -m cgspec.grade.demo build/grade-demo
 
-report-deps:
-	@missing=""; [ -x /usr/bin/chromium ] || missing="$$missing chromium"; \
-	command -v node >/dev/null || missing="$$missing nodejs"; command -v npm >/dev/null || missing="$$missing npm"; \
-	if [ -n "$$missing" ]; then \
-	  echo "installing apt packages:$$missing"; \
-	  $(SUDO) apt-get update -qq && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
-	fi
+report-deps: ## chromium, node and npm, then npm ci in runner/tests/html (playwright-core)
+	$(call apt_install,$(REPORT_APT))
 	@[ $(HTML_TEST)/node_modules/.package-lock.json -nt $(HTML_TEST)/package-lock.json ] || \
 	  (cd $(HTML_TEST) && npm ci --no-audit --no-fund --loglevel=error)
 
-test-report: venv report-deps
+test-report: venv report-deps ## cgspec report opened in headless Chromium (screenshot in build/report)
 	@mkdir -p $(REPORT_DIR)
 	$(CGSPEC) run --impl python --impl 'broken=env MUTANT=cs-order $(PY) runner/tests/fakes/mutant_python.py' \
 	  --op 'clip.*' --format json --output $(REPORT_DIR)/results.json --quiet || [ $$? = 1 ]
@@ -202,7 +192,7 @@ test-report: venv report-deps
 	cd $(HTML_TEST) && RESULTS=$(CURDIR)/$(REPORT_DIR)/results.json REPORT=$(CURDIR)/$(REPORT_DIR)/report.html \
 	  SCREENSHOT=$(CURDIR)/$(REPORT_DIR)/report.png node --test report.test.mjs
 
-# --- mutation score and benchmarks (issue 5) ----------------------------------------------
+# --- mutation score and benchmarks --------------------------------------------------------
 # `make mutation`: cosmic-ray mutates impl-python's modules one change at a time (in a copy
 # under build/mutation/) and `python -m cgspec.mutation check` runs the vectors on each
 # mutant; prints the share killed and every survivor (MUTATION_MODULES to choose).
@@ -211,12 +201,13 @@ test-report: venv report-deps
 MUTATION_MODULES ?= clip.py
 .PHONY: mutation bench-fuzz
 
+# cosmic-ray and its pins, in the same venv.
 $(VENV)/.mutation: requirements-mutation.txt | venv
 	$(VENV)/bin/pip install -q --disable-pip-version-check -r requirements-mutation.txt
 	touch $@
 
-mutation: venv $(VENV)/.mutation
+mutation: venv $(VENV)/.mutation ## cosmic-ray mutants of impl-python scored by the vectors (MUTATION_MODULES)
 	$(PY) -m cgspec.mutation $(foreach m,$(MUTATION_MODULES),--module $(m)) --json build/mutation/results.json
 
-bench-fuzz: venv build
+bench-fuzz: venv build ## protocol round-trip cost and fuzz examples per second, as ratios to baselines
 	$(PY) -m cgspec.bench

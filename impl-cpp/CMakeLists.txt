@@ -39,7 +39,7 @@ add_library(cgref_wire STATIC
   driver/wire_texture.cpp
   driver/wire_bump.cpp
   driver/wire_ppm.cpp
-  driver/serve.cpp)
+  driver/protocol.cpp)
 target_include_directories(cgref_wire PUBLIC driver)
 target_link_libraries(cgref_wire PUBLIC cgref nlohmann_json::nlohmann_json)
 target_compile_definitions(cgref_wire PRIVATE CGREF_VERSION="${PROJECT_VERSION}")

@@ -1,7 +1,7 @@
 // cgref-driver: the C++ reference implementation behind protocol v1 (spec/protocol.md).
 #include <iostream>
 
-#include "serve.h"
+#include "protocol.h"
 
 int main() {
     std::ios::sync_with_stdio(false);

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "cgref/errors.h"
-#include "serve.h"
+#include "protocol.h"
 #include "wire.h"
 #include "testing.h"
 

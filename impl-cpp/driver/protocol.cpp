@@ -1,4 +1,4 @@
-#include "serve.h"
+#include "protocol.h"
 
 #include <istream>
 #include <ostream>
