@@ -207,22 +207,18 @@ Frame sphere_frame(double x, double y, double r) {
     Vec3 point{x, y, z};
     Vec3 n = unit(point, "(x, y, z)");
     // du = dP/duu = (z, 0, -x) K; dv = dP/dvv = (xy/s, -s, yz/s) K.
-    Vec3 du{z * DEG_K, 0.0, (-x) * DEG_K};
+    Vec3 du{z * K, 0.0, (-x) * K};
     double s = std::sqrt(x * x + z * z);
-    Vec3 dv = s == 0.0 ? Vec3{0.0, 0.0, y * DEG_K}  // a pole: the theta = 0 limit
-                       : Vec3{((x * y) / s) * DEG_K, (-s) * DEG_K, ((y * z) / s) * DEG_K};
-    double c = y / r;
-    if (c > 1.0)  // a guard: unreachable on a hit (spec/bump.md#sphere)
-        c = 1.0;
-    else if (c < -1.0)
-        c = -1.0;
+    Vec3 dv = s == 0.0 ? Vec3{0.0, 0.0, y * K}  // a pole: the theta = 0 limit
+                       : Vec3{((x * y) / s) * K, (-s) * K, ((y * z) / s) * K};
+    double c = clamp(y / r, -1.0, 1.0);  // a guard: unreachable on a hit (spec/bump.md#sphere)
     double vv = (std::acos(c) * 360.0) / PI;
     double theta;
     if (z == 0.0)  // the rim, before any division: x/z would be +-inf, or 0/0 at a pole
-        theta = x > 0.0 ? HALF_PI : (x < 0.0 ? -HALF_PI : 0.0);
+        theta = x > 0.0 ? H : (x < 0.0 ? -H : 0.0);
     else
         theta = std::atan(x / z);
-    double uu = ((HALF_PI + theta) * 360.0) / PI;
+    double uu = ((H + theta) * 360.0) / PI;
     return {true,
             point,
             n,

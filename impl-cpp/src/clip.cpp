@@ -203,7 +203,7 @@ LbRuleResult lb_rule(double p, double q) {
 
 // spec/clip.md#lb-endpoint
 Point2 lb_endpoint(const Point2 &original, std::optional<Boundary> boundary, double t,
-                   const Point2 &start, double dx, double dy, const Window &w) {
+                   const Point2 &p0, const Point2 &d, const Window &w) {
     // An unclipped endpoint is the input, clamped: inside, it comes back bit for bit
     // (never x0 + 0*dx, which loses -0.0); outside, which only happens when q/p rounded
     // to exactly 0 or 1, it lands on the border where the exact endpoint is.
@@ -213,10 +213,10 @@ Point2 lb_endpoint(const Point2 &original, std::optional<Boundary> boundary, dou
     // which only undoes rounding since the exact endpoint of an accepted segment is in
     // the closed window.
     switch (*boundary) {
-    case Boundary::Left: return {w.xmin, clamp(start.y + t * dy, w.ymin, w.ymax)};
-    case Boundary::Right: return {w.xmax, clamp(start.y + t * dy, w.ymin, w.ymax)};
-    case Boundary::Bottom: return {clamp(start.x + t * dx, w.xmin, w.xmax), w.ymin};
-    case Boundary::Top: return {clamp(start.x + t * dx, w.xmin, w.xmax), w.ymax};
+    case Boundary::Left: return {w.xmin, clamp(p0.y + t * d.y, w.ymin, w.ymax)};
+    case Boundary::Right: return {w.xmax, clamp(p0.y + t * d.y, w.ymin, w.ymax)};
+    case Boundary::Bottom: return {clamp(p0.x + t * d.x, w.xmin, w.xmax), w.ymin};
+    case Boundary::Top: return {clamp(p0.x + t * d.x, w.xmin, w.xmax), w.ymax};
     }
     return original;  // unreachable
 }
@@ -224,7 +224,7 @@ Point2 lb_endpoint(const Point2 &original, std::optional<Boundary> boundary, dou
 // spec/clip.md#liang-barsky
 LiangBarskyResult liang_barsky(const Point2 &p0, const Point2 &p1, const Window &w) {
     std::array<LbPq, 4> pq = lb_pq(p0, p1, w);  // validates and checks the clip domain
-    double dx = p1.x - p0.x, dy = p1.y - p0.y;
+    const Point2 d{p1.x - p0.x, p1.y - p0.y};
     const Boundary order[] = {Boundary::Left, Boundary::Right, Boundary::Bottom,
                               Boundary::Top};
     double t0 = 0.0, t1 = 1.0;
@@ -249,8 +249,8 @@ LiangBarskyResult liang_barsky(const Point2 &p0, const Point2 &p1, const Window 
             t1,
             b0,
             b1,
-            lb_endpoint(p0, b0, t0, p0, dx, dy, w),
-            lb_endpoint(p1, b1, t1, p0, dx, dy, w),
+            lb_endpoint(p0, b0, t0, p0, d, w),
+            lb_endpoint(p1, b1, t1, p0, d, w),
             std::nullopt};
 }
 

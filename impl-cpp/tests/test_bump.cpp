@@ -39,8 +39,8 @@ const Vec3 X{1, 0, 0}, Y{0, 1, 0}, Z{0, 0, 1};
 // spec/bump.md#conventions: the constants by their bits.
 TEST(Bump, Constants) {
     EXPECT_EQ(bits(PI), 0x400921FB54442D18u);
-    EXPECT_EQ(bits(HALF_PI), 0x3FF921FB54442D18u);
-    EXPECT_EQ(bits(DEG_K), 0x3F81DF46A2529D39u);
+    EXPECT_EQ(bits(H), 0x3FF921FB54442D18u);
+    EXPECT_EQ(bits(K), 0x3F81DF46A2529D39u);
     EXPECT_EQ(bits(SIZE_LO), 0x3C30000000000000u);
     EXPECT_EQ(bits(SIZE_HI), 0x43B0000000000000u);
 }
@@ -148,7 +148,7 @@ TEST(Bump, PlaneFrame) {
 TEST(Bump, SphereEquator) {
     Frame f = frame(Surface::Sphere, 0.0, 0.0, {});
     ASSERT_TRUE(f.hit);
-    const double k280 = 280.0 * DEG_K;
+    const double k280 = 280.0 * K;
     EXPECT_VEC3(*f.point, 0.0, 0.0, 280.0);
     EXPECT_VEC3(*f.n, 0.0, 0.0, 1.0);
     EXPECT_VEC3(*f.du, k280, 0.0, -0.0);
@@ -178,13 +178,13 @@ TEST(Bump, SpherePoles) {
     EXPECT_VEC3(*n.point, 0.0, 280.0, 0.0);
     EXPECT_VEC3(*n.n, 0.0, 1.0, 0.0);
     EXPECT_VEC3(*n.du, 0.0, 0.0, -0.0);
-    EXPECT_VEC3(*n.dv, 0.0, 0.0, 280.0 * DEG_K);
+    EXPECT_VEC3(*n.dv, 0.0, 0.0, 280.0 * K);
     EXPECT_BITS(*n.vv, 0.0);
     EXPECT_BITS(*n.uu, 180.0);
     EXPECT_FALSE(n.lecture_du.has_value());
     EXPECT_FALSE(n.lecture_dv.has_value());
     Frame s = sphere_frame(0.0, -280.0, 280.0);
-    EXPECT_VEC3(*s.dv, 0.0, 0.0, -280.0 * DEG_K);
+    EXPECT_VEC3(*s.dv, 0.0, 0.0, -280.0 * K);
     EXPECT_BITS(*s.vv, 360.0);
     EXPECT_BITS(*s.uu, 180.0);
     // apply on a pole frame: du = 0, so t = 0: degenerate.

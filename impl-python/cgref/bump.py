@@ -13,13 +13,13 @@ from dataclasses import dataclass
 from typing import Any, Optional
 
 from .errors import degenerate, invalid, out_of_range
-from .numerics import INT32_MAX, INT32_MIN, all_finite, c_rem, floor_mod, trunc_int32
+from .numerics import INT32_MAX, INT32_MIN, all_finite, c_rem, clamp, floor_mod, trunc_int32
 from .texture import Image, check_image
 from .vec3 import Vec3, cross, dot
 
 PI = 3.141592653589793          # the double nearest pi (0x400921FB54442D18)
-HALF_PI = PI / 2.0              # exact: halving a double
-DEG_K = PI / 360.0              # d(theta)/d(uu) = d(phi)/d(vv) of the lecture's sphere
+H = PI / 2.0                    # exact: halving a double
+K = PI / 360.0                  # d(theta)/d(uu) = d(phi)/d(vv) of the lecture's sphere
 
 FORMS = ("lecture", "unit")
 SURFACES = ("plane", "sphere", "parabola", "cone", "wave")
@@ -200,7 +200,7 @@ def plane_frame(x: float, y: float) -> Frame:
                  x, y, (-1.0, 0.0, 0.0), (0.0, 1.0, 0.0))
 
 
-def _lecture_unit(v: Vec3) -> Optional[Vec3]:
+def lecture_tangent(v: Vec3) -> Optional[Vec3]:
     """-1*Norm(v) of the lecture's sphere code; null where v has zero length (the poles)."""
     l2 = dot(v, v)
     ln = math.sqrt(l2)
@@ -218,25 +218,21 @@ def sphere_frame(x: float, y: float, r: float) -> Frame:
     point = (x, y, z)
     n = unit(point, "(x, y, z)")
     # du = dP/duu = (z, 0, -x) * pi/360; dv = dP/dvv = (xy/s, -s, yz/s) * pi/360.
-    du = (z * DEG_K, 0.0, (-x) * DEG_K)
+    du = (z * K, 0.0, (-x) * K)
     s = math.sqrt(x * x + z * z)
     if s == 0.0:                              # a pole: theta is taken as 0 (below)
-        dv = (0.0, 0.0, y * DEG_K)
+        dv = (0.0, 0.0, y * K)
     else:
-        dv = (((x * y) / s) * DEG_K, (-s) * DEG_K, ((y * z) / s) * DEG_K)
-    c = y / r
-    if c > 1.0:                               # unreachable on a hit (spec), kept as a guard
-        c = 1.0
-    elif c < -1.0:
-        c = -1.0
+        dv = (((x * y) / s) * K, (-s) * K, ((y * z) / s) * K)
+    c = clamp(y / r, -1.0, 1.0)               # unreachable on a hit (spec), kept as a guard
     vv = (math.acos(c) * 360.0) / PI
     if z == 0.0:                              # the rim: x/z would be +-inf or 0/0
-        theta = HALF_PI if x > 0.0 else (-HALF_PI if x < 0.0 else 0.0)
+        theta = H if x > 0.0 else (-H if x < 0.0 else 0.0)
     else:
         theta = math.atan(x / z)
-    uu = ((HALF_PI + theta) * 360.0) / PI
-    lecture_du = _lecture_unit((z, 0.0, -x))
-    lecture_dv = _lecture_unit((-(x * y), x * x + z * z, -(y * z)))
+    uu = ((H + theta) * 360.0) / PI
+    lecture_du = lecture_tangent((z, 0.0, -x))
+    lecture_dv = lecture_tangent((-(x * y), x * x + z * z, -(y * z)))
     return Frame(True, point, n, du, dv, uu, vv, lecture_du, lecture_dv)
 
 

@@ -203,7 +203,7 @@ class LiangBarskyResult:
     reject_boundary: Optional[str]
 
 
-def lb_endpoint(original: Point2, p0: Point2, d: Point2, boundary: Optional[str], t: float,
+def lb_endpoint(original: Point2, boundary: Optional[str], t: float, p0: Point2, d: Point2,
                 w: Window) -> Point2:
     """The clipped endpoint: the boundary coordinate exact, the other clamped into the window.
 
@@ -237,8 +237,8 @@ def liang_barsky(p0: Point2, p1: Point2, w: Window) -> LiangBarskyResult:
         elif r.action == "replace_v1":
             t1, b1 = r.t, boundary
     return LiangBarskyResult(True, t0, t1, b0, b1,
-                             lb_endpoint(p0, p0, d, b0, t0, w),
-                             lb_endpoint(p1, p0, d, b1, t1, w), None)
+                             lb_endpoint(p0, b0, t0, p0, d, w),
+                             lb_endpoint(p1, b1, t1, p0, d, w), None)
 
 
 # spec/clip.md#window-to-viewport

@@ -83,7 +83,7 @@ def test_sphere_poles():
     north = bump.frame("sphere", 0.0, 280.0, {})
     assert north.uu == 180.0 and north.vv == 0.0
     assert north.lecture_du is None and north.lecture_dv is None
-    assert north.dv == (0.0, 0.0, 280.0 * bump.DEG_K)
+    assert north.dv == (0.0, 0.0, 280.0 * bump.K)
     south = bump.frame("sphere", 0.0, -280.0, {})
     assert south.vv == 360.0 and south.dv[2] < 0
 

@@ -21,8 +21,8 @@ namespace cgref::bump {
 
 // spec/bump.md#conventions: the constants, by their bits.
 constexpr double PI = 3.141592653589793;  // 0x400921FB54442D18, the double nearest pi
-constexpr double HALF_PI = PI / 2.0;      // H, 0x3FF921FB54442D18: exact, the lecture's pi/2
-constexpr double DEG_K = PI / 360.0;      // K, 0x3F81DF46A2529D39: one rounding
+constexpr double H = PI / 2.0;            // 0x3FF921FB54442D18: exact, the lecture's pi/2
+constexpr double K = PI / 360.0;          // 0x3F81DF46A2529D39: one rounding
 // The range of the surface size parameters: the spec's SIZE_MIN, SIZE_MAX (both names
 // are <cstdint> macros).
 constexpr double SIZE_LO = 0x1p-60;  // 0x3C30000000000000

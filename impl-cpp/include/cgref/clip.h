@@ -89,9 +89,9 @@ struct LiangBarskyResult {
 };
 
 // spec/clip.md#lb-endpoint: `original` if no boundary set t, else the point at t on
-// the input segment (x0, y0) + t (dx, dy), with the boundary coordinate exact.
+// the input segment p0 + t d, d = (dx, dy), with the boundary coordinate exact.
 Point2 lb_endpoint(const Point2 &original, std::optional<Boundary> boundary, double t,
-                   const Point2 &start, double dx, double dy, const Window &w);
+                   const Point2 &p0, const Point2 &d, const Window &w);
 
 LiangBarskyResult liang_barsky(const Point2 &p0, const Point2 &p1, const Window &w);
 

@@ -8,16 +8,16 @@
 
 use crate::errors::{CgError, Result};
 use crate::image::Image;
-use crate::numerics::{c_rem, floor_mod, trunc_int32, INT32_MAX, INT32_MIN};
+use crate::numerics::{c_rem, clamp, floor_mod, trunc_int32, INT32_MAX, INT32_MIN};
 use crate::texture::check_image;
 use crate::vec3::{cross, dot, is_finite, Vec3};
 
 /// The double nearest π, `0x400921FB54442D18` (spec/bump.md#conventions).
 pub const PI: f64 = std::f64::consts::PI;
-/// `PI / 2.0`, exact: the lecture's `pi/2` (the spec's `H`).
-pub const HALF_PI: f64 = PI / 2.0;
-/// `PI / 360.0`, one rounding: dθ/duu = dφ/dvv of the lecture's sphere (the spec's `K`).
-pub const DEG_K: f64 = PI / 360.0;
+/// `PI / 2.0`, exact: the lecture's `pi/2`.
+pub const H: f64 = PI / 2.0;
+/// `PI / 360.0`, one rounding: dθ/duu = dφ/dvv of the lecture's sphere.
+pub const K: f64 = PI / 360.0;
 
 /// 2^60, the largest size parameter (spec/bump.md#frame-params).
 pub const SIZE_MAX: f64 = (1u64 << 60) as f64;
@@ -364,9 +364,9 @@ pub fn plane_frame(x: f64, y: f64) -> Frame {
     }
 }
 
-/// The lecture's `-1*Norm(w)` (the spec's `lecture_tangent`, spec/bump.md#sphere):
+/// The lecture's `-1*Norm(w)` (spec/bump.md#sphere):
 /// `None` where w has zero length (the poles), where `Norm` would divide 0 by 0.
-pub fn lecture_unit(w: Vec3) -> Option<Vec3> {
+pub fn lecture_tangent(w: Vec3) -> Option<Vec3> {
     let l = dot(w, w).sqrt();
     if l == 0.0 {
         return None;
@@ -386,38 +386,31 @@ pub fn sphere_frame(x: f64, y: f64, r: f64) -> Result<Option<Frame>> {
     let point = Vec3::new(x, y, z);
     let n = unit(point, "(x, y, z)")?;
     // du = (π/360)·(z, 0, −x), dv = (π/360)·(xy/s, −s, yz/s).
-    let du = Vec3::new(z * DEG_K, 0.0, (-x) * DEG_K);
+    let du = Vec3::new(z * K, 0.0, (-x) * K);
     let s = (x * x + z * z).sqrt();
     let dv = if s == 0.0 {
-        Vec3::new(0.0, 0.0, y * DEG_K) // a pole: the θ = 0 limit
+        Vec3::new(0.0, 0.0, y * K) // a pole: the θ = 0 limit
     } else {
-        Vec3::new(((x * y) / s) * DEG_K, (-s) * DEG_K, ((y * z) / s) * DEG_K)
+        Vec3::new(((x * y) / s) * K, (-s) * K, ((y * z) / s) * K)
     };
-    let mut c = y / r;
-    // A guard only: |y/r| <= 1 on every hit (spec/bump.md#sphere, the proof). Written
-    // out as the spec's if/elif rather than f64::clamp, like every comparison here.
-    #[allow(clippy::manual_clamp)]
-    if c > 1.0 {
-        c = 1.0;
-    } else if c < -1.0 {
-        c = -1.0;
-    }
+    // A guard only: |y/r| <= 1 on every hit (spec/bump.md#sphere, the proof).
+    let c = clamp(y / r, -1.0, 1.0);
     let vv = (c.acos() * 360.0) / PI;
     // The rim (z == 0): x/z would be ±inf, or 0/0 at a pole, so no division there.
     let theta = if z == 0.0 {
         if x > 0.0 {
-            HALF_PI
+            H
         } else if x < 0.0 {
-            -HALF_PI
+            -H
         } else {
             0.0
         }
     } else {
         (x / z).atan()
     };
-    let uu = ((HALF_PI + theta) * 360.0) / PI;
-    let lecture_du = lecture_unit(Vec3::new(z, 0.0, -x));
-    let lecture_dv = lecture_unit(Vec3::new(-(x * y), x * x + z * z, -(y * z)));
+    let uu = ((H + theta) * 360.0) / PI;
+    let lecture_du = lecture_tangent(Vec3::new(z, 0.0, -x));
+    let lecture_dv = lecture_tangent(Vec3::new(-(x * y), x * x + z * z, -(y * z)));
     Ok(Some(Frame { point, n, du, dv, uu, vv, lecture_du, lecture_dv }))
 }
 
@@ -887,8 +880,8 @@ mod tests {
     #[test]
     fn constants_have_the_pinned_bits() {
         assert_eq!(PI.to_bits(), 0x400921FB54442D18);
-        assert_eq!(HALF_PI.to_bits(), 0x3FF921FB54442D18);
-        assert_eq!(DEG_K.to_bits(), 0x3F81DF46A2529D39);
+        assert_eq!(H.to_bits(), 0x3FF921FB54442D18);
+        assert_eq!(K.to_bits(), 0x3F81DF46A2529D39);
         assert_eq!(SIZE_MIN.to_bits(), 0x3C30000000000000);
         assert_eq!(SIZE_MAX.to_bits(), 0x43B0000000000000);
     }
@@ -994,8 +987,8 @@ mod tests {
         let f = sphere_frame(0.0, 0.0, 280.0).unwrap().unwrap();
         assert_vec(f.point, v(0.0, 0.0, 280.0));
         assert_vec(f.n, v(0.0, 0.0, 1.0));
-        assert_vec(f.du, v(280.0 * DEG_K, 0.0, -0.0));
-        assert_vec(f.dv, v(0.0, -280.0 * DEG_K, 0.0));
+        assert_vec(f.du, v(280.0 * K, 0.0, -0.0));
+        assert_vec(f.dv, v(0.0, -280.0 * K, 0.0));
         assert_eq!((f.uu, f.vv), (180.0, 180.0));
         assert_vec(f.lecture_du.unwrap(), v(-1.0, -0.0, 0.0));
         assert_vec(f.lecture_dv.unwrap(), v(0.0, -1.0, 0.0));
@@ -1008,7 +1001,7 @@ mod tests {
         let f = sphere_frame(280.0, 0.0, 280.0).unwrap().unwrap();
         assert_eq!((f.uu, f.vv), (360.0, 180.0));
         assert_vec(f.n, v(1.0, 0.0, 0.0));
-        assert_vec(f.du, v(0.0, 0.0, -280.0 * DEG_K));
+        assert_vec(f.du, v(0.0, 0.0, -280.0 * K));
         // lecture_du = -(0, 0, -280)/280 = (-0, -0, 1).
         assert_vec(f.lecture_du.unwrap(), v(-0.0, -0.0, 1.0));
         // West rim: theta = -H, uu = (0*360)/PI = 0.
@@ -1020,12 +1013,12 @@ mod tests {
         assert_eq!((f.uu, f.vv), (180.0, 0.0));
         assert_vec(f.n, v(0.0, 1.0, 0.0));
         assert_vec(f.du, v(0.0, 0.0, -0.0));
-        assert_vec(f.dv, v(0.0, 0.0, 280.0 * DEG_K));
+        assert_vec(f.dv, v(0.0, 0.0, 280.0 * K));
         assert_eq!((f.lecture_du, f.lecture_dv), (None, None));
         // South pole: acos(-1) = PI, vv = (PI*360)/PI = 360; dv = (0, 0, -280K).
         let f = sphere_frame(0.0, -280.0, 280.0).unwrap().unwrap();
         assert_eq!((f.uu, f.vv), (180.0, 360.0));
-        assert_vec(f.dv, v(0.0, 0.0, -280.0 * DEG_K));
+        assert_vec(f.dv, v(0.0, 0.0, -280.0 * K));
         // A pole frame has du = 0: apply is degenerate there.
         assert_eq!(code(apply(f.n, f.du, f.dv, 0.0, 0.0)), ErrorCode::Degenerate);
         // (200, 200): d = 78400 - 40000 - 40000 = -1600 < 0: a miss. 1e200: y*y = inf, a miss.

@@ -389,10 +389,10 @@ pub struct LiangBarskyResult {
 /// outside endpoint through.
 pub fn lb_endpoint(
     original: Point2,
-    p0: Point2,
-    d: Point2,
     boundary: Option<Boundary>,
     t: f64,
+    p0: Point2,
+    d: Point2,
     w: Window,
 ) -> Point2 {
     match boundary {
@@ -438,8 +438,8 @@ pub fn liang_barsky(p0: Point2, p1: Point2, w: Window) -> Result<LiangBarskyResu
         t1: Some(t1),
         t0_boundary: b0,
         t1_boundary: b1,
-        p0: Some(lb_endpoint(p0, p0, d, b0, t0, w)),
-        p1: Some(lb_endpoint(p1, p0, d, b1, t1, w)),
+        p0: Some(lb_endpoint(p0, b0, t0, p0, d, w)),
+        p1: Some(lb_endpoint(p1, b1, t1, p0, d, w)),
         reject_boundary: None,
     })
 }
