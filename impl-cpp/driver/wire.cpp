@@ -59,8 +59,9 @@ Point2 as_point(const json &v, const std::string &what) {
     return {c[0], c[1]};
 }
 
-std::array<double, 3> as_vec3(const json &v, const std::string &what) {
-    return as_vector<3>(v, what);
+Vec3 as_vec3(const json &v, const std::string &what) {
+    auto c = as_vector<3>(v, what);
+    return {c[0], c[1], c[2]};
 }
 
 Window as_window(const json &v, const std::string &what) {
@@ -71,16 +72,6 @@ Window as_window(const json &v, const std::string &what) {
     double xmax = as_number(arg(v, "xmax"), what + ".xmax");
     double ymax = as_number(arg(v, "ymax"), what + ".ymax");
     return {xmin, ymin, xmax, ymax};
-}
-
-std::string as_enum(const json &v, std::initializer_list<const char *> allowed,
-                    const std::string &what) {
-    std::string list;
-    for (const char *a : allowed) {
-        if (v.is_string() && v.get_ref<const std::string &>() == a) return a;
-        list += (list.empty() ? "" : ", ") + std::string(a);
-    }
-    throw invalid(what + " must be one of " + list);
 }
 
 Image as_image(const json &v, const std::string &what) {
@@ -107,15 +98,11 @@ int64_t integer(const json &args, const std::string &name) {
 Point2 point(const json &args, const std::string &name) {
     return as_point(arg(args, name), name);
 }
-std::array<double, 3> vec3(const json &args, const std::string &name) {
+Vec3 vec3(const json &args, const std::string &name) {
     return as_vec3(arg(args, name), name);
 }
 Window window(const json &args, const std::string &name) {
     return as_window(arg(args, name), name);
-}
-std::string enumeration(const json &args, const std::string &name,
-                        std::initializer_list<const char *> allowed) {
-    return as_enum(arg(args, name), allowed, name);
 }
 Image image(const json &args, const std::string &name) { return as_image(arg(args, name), name); }
 
@@ -126,6 +113,7 @@ json encode(double v) {
 }
 
 json encode(const Point2 &p) { return json::array({encode(p.x), encode(p.y)}); }
+json encode(const Vec3 &a) { return json::array({encode(a.x), encode(a.y), encode(a.z)}); }
 
 const OpTable &op_table() {
     static const OpTable table = [] {

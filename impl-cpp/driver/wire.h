@@ -6,7 +6,6 @@
 #include <array>
 #include <cstdint>
 #include <functional>
-#include <initializer_list>
 #include <map>
 #include <optional>
 #include <string>
@@ -14,7 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cgref/clip.h"
+#include "cgref/errors.h"
 #include "cgref/image.h"
+#include "cgref/vec3.h"
 
 namespace cgref::wire {
 
@@ -34,12 +35,9 @@ double as_number(const json &v, const std::string &what);
 int64_t as_int(const json &v, const std::string &what);
 // Exactly two (three) numbers.
 Point2 as_point(const json &v, const std::string &what);
-std::array<double, 3> as_vec3(const json &v, const std::string &what);
+Vec3 as_vec3(const json &v, const std::string &what);
 // An object with xmin, ymin, xmax, ymax; other keys are ignored.
 Window as_window(const json &v, const std::string &what);
-// One of the allowed strings.
-std::string as_enum(const json &v, std::initializer_list<const char *> allowed,
-                    const std::string &what);
 // An object with width, height, channels, maxval (int64 integer tokens) and pixels
 // (an array of them); other keys are ignored. Only the JSON shape is checked here: the
 // value rules belong to the op (spec/texture.md#sample, cgref::check_image).
@@ -49,17 +47,29 @@ Image as_image(const json &v, const std::string &what);
 double number(const json &args, const std::string &name);
 int64_t integer(const json &args, const std::string &name);
 Point2 point(const json &args, const std::string &name);
-std::array<double, 3> vec3(const json &args, const std::string &name);
+Vec3 vec3(const json &args, const std::string &name);
 Window window(const json &args, const std::string &name);
-std::string enumeration(const json &args, const std::string &name,
-                        std::initializer_list<const char *> allowed);
 Image image(const json &args, const std::string &name);
+
+// An enum argument: the string naming one of `values` (as the library's to_string spells
+// it), else invalid_argument listing them. The one way every enum is decoded.
+template <typename E, size_t N>
+E enumeration(const json &args, const std::string &name, const E (&values)[N]) {
+    const json &v = arg(args, name);
+    std::string list;
+    for (E e : values) {
+        if (v.is_string() && v.get_ref<const std::string &>() == to_string(e)) return e;
+        list += (list.empty() ? "" : ", ") + std::string(to_string(e));
+    }
+    throw invalid(name + " must be one of " + list);
+}
 
 // --- Encoding. Doubles are JSON numbers (nlohmann writes the shortest round-trip
 // form and -0.0 as `-0.0`); a non-finite value becomes its string. ---
 
 json encode(double v);
 json encode(const Point2 &p);
+json encode(const Vec3 &a);
 template <typename T>
 json encode(const std::optional<T> &v) {
     return v ? encode(*v) : json(nullptr);

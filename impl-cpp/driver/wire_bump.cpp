@@ -7,24 +7,10 @@ namespace cgref::wire {
 
 namespace {
 
+// The overloads below add to wire.h's encode (double, Point2, Vec3, optional), not hide them.
+using wire::encode;
+
 using namespace cgref::bump;
-
-Vec3 vector3(const json &args, const std::string &name) {
-    std::array<double, 3> c = vec3(args, name);
-    return {c[0], c[1], c[2]};
-}
-
-// One of an enum's spellings (its to_string), else invalid_argument.
-template <typename E, size_t N>
-E choice(const json &args, const std::string &name, const E (&values)[N]) {
-    const json &v = arg(args, name);
-    std::string list;
-    for (E e : values) {
-        if (v.is_string() && v.get_ref<const std::string &>() == to_string(e)) return e;
-        list += (list.empty() ? "" : ", ") + std::string(to_string(e));
-    }
-    throw invalid(name + " must be one of " + list);
-}
 
 constexpr BlinnForm kForms[] = {BlinnForm::Lecture, BlinnForm::Unit};
 constexpr Surface kSurfaces[] = {Surface::Plane, Surface::Sphere, Surface::Parabola,
@@ -35,10 +21,6 @@ constexpr Pattern kPatterns[] = {Pattern::Dimples,      Pattern::Spheres, Patter
                                  Pattern::DotsAndDimples};
 constexpr Edge kEdges[] = {Edge::Clamp, Edge::Wrap};
 
-json encode(const Vec3 &a) {
-    return json::array({wire::encode(a.x), wire::encode(a.y), wire::encode(a.z)});
-}
-json encode(const std::optional<Vec3> &a) { return a ? encode(*a) : json(nullptr); }
 
 json encode(const BlinnNormal &r) {
     return {{"n", encode(r.n)},
@@ -46,7 +28,7 @@ json encode(const BlinnNormal &r) {
             {"b", encode(r.b)},
             {"d", encode(r.d)},
             {"n_prime", encode(r.n_prime)},
-            {"n_len", wire::encode(r.n_len)}};
+            {"n_len", encode(r.n_len)}};
 }
 
 json encode(const ExactNormal &r) {
@@ -63,14 +45,14 @@ json encode(const Frame &f) {
             {"n", encode(f.n)},
             {"du", encode(f.du)},
             {"dv", encode(f.dv)},
-            {"uu", wire::encode(f.uu)},
-            {"vv", wire::encode(f.vv)},
+            {"uu", encode(f.uu)},
+            {"vv", encode(f.vv)},
             {"lecture_du", encode(f.lecture_du)},
             {"lecture_dv", encode(f.lecture_dv)}};
 }
 
 json encode_bump(double b, double bu, double bv) {
-    return {{"b", wire::encode(b)}, {"bu", wire::encode(bu)}, {"bv", wire::encode(bv)}};
+    return {{"b", encode(b)}, {"bu", encode(bu)}, {"bv", encode(bv)}};
 }
 
 // spec/bump.md#frame-params: params must be an object; only the keys the surface reads
@@ -94,41 +76,41 @@ FrameParams frame_params(const json &args, Surface surface) {
 // the op itself raises.
 void register_bump_ops(OpTable &ops) {
     ops["bump.blinn_normal"] = [](const json &a) {
-        Vec3 pu = vector3(a, "pu");
-        Vec3 pv = vector3(a, "pv");
+        Vec3 pu = vec3(a, "pu");
+        Vec3 pv = vec3(a, "pv");
         double bu = number(a, "bu");
         double bv = number(a, "bv");
-        BlinnForm form = choice(a, "form", kForms);
+        BlinnForm form = enumeration(a, "form", kForms);
         return encode(blinn_normal(pu, pv, bu, bv, form));
     };
     ops["bump.exact_normal"] = [](const json &a) {
-        Vec3 pu = vector3(a, "pu");
-        Vec3 pv = vector3(a, "pv");
-        Vec3 nu = vector3(a, "nu");
-        Vec3 nv = vector3(a, "nv");
+        Vec3 pu = vec3(a, "pu");
+        Vec3 pv = vec3(a, "pv");
+        Vec3 nu = vec3(a, "nu");
+        Vec3 nv = vec3(a, "nv");
         double b = number(a, "b");
         double bu = number(a, "bu");
         double bv = number(a, "bv");
         return encode(exact_normal(pu, pv, nu, nv, b, bu, bv));
     };
     ops["bump.frame"] = [](const json &a) {
-        Surface surface = choice(a, "surface", kSurfaces);
+        Surface surface = enumeration(a, "surface", kSurfaces);
         double x = number(a, "x");
         double y = number(a, "y");
         FrameParams params = frame_params(a, surface);
         return encode(frame(surface, x, y, params));
     };
     ops["bump.pattern"] = [](const json &a) {
-        Pattern name = choice(a, "name", kPatterns);
+        Pattern name = enumeration(a, "name", kPatterns);
         double uu = number(a, "uu");
         double vv = number(a, "vv");
         Bump r = pattern(name, uu, vv);
         return encode_bump(r.b, r.bu, r.bv);
     };
     ops["bump.apply"] = [](const json &a) {
-        Vec3 n = vector3(a, "n");
-        Vec3 du = vector3(a, "du");
-        Vec3 dv = vector3(a, "dv");
+        Vec3 n = vec3(a, "n");
+        Vec3 du = vec3(a, "du");
+        Vec3 dv = vec3(a, "dv");
         double bu = number(a, "bu");
         double bv = number(a, "bv");
         return encode(apply(n, du, dv, bu, bv));
@@ -138,7 +120,7 @@ void register_bump_ops(OpTable &ops) {
         int64_t u = integer(a, "u");
         int64_t v = integer(a, "v");
         double scale = number(a, "scale");
-        Edge edge = choice(a, "edge", kEdges);
+        Edge edge = enumeration(a, "edge", kEdges);
         ImageGradient r = image_gradient(img, u, v, scale, edge);
         return encode_bump(r.b, r.bu, r.bv);
     };

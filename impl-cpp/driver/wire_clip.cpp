@@ -6,6 +6,9 @@ namespace cgref::wire {
 
 namespace {
 
+// The overloads below add to wire.h's encode (double, Point2, Vec3, optional), not hide them.
+using wire::encode;
+
 json encode(Boundary b) { return to_string(b); }
 json encode(const std::optional<Boundary> &b) { return b ? encode(*b) : json(nullptr); }
 
@@ -14,31 +17,31 @@ json encode(const CohenSutherlandResult &r) {
     for (const ClipStep &s : r.steps)
         steps.push_back({{"boundary", to_string(s.boundary)},
                          {"endpoint", to_string(s.endpoint)},
-                         {"point", wire::encode(s.point)}});
+                         {"point", encode(s.point)}});
     return {{"accepted", r.accepted},
-            {"p0", wire::encode(r.p0)},
-            {"p1", wire::encode(r.p1)},
+            {"p0", encode(r.p0)},
+            {"p1", encode(r.p1)},
             {"steps", steps}};
 }
 
 json encode(const std::array<LbPq, 4> &pq) {
     json out = json::array();
-    for (const LbPq &e : pq) out.push_back(json::array({wire::encode(e.p), wire::encode(e.q)}));
+    for (const LbPq &e : pq) out.push_back(json::array({encode(e.p), encode(e.q)}));
     return out;
 }
 
 json encode(const LbRuleResult &r) {
-    return {{"action", to_string(r.action)}, {"t", wire::encode(r.t)}};
+    return {{"action", to_string(r.action)}, {"t", encode(r.t)}};
 }
 
 json encode(const LiangBarskyResult &r) {
     return {{"accepted", r.accepted},
-            {"t0", wire::encode(r.t0)},
-            {"t1", wire::encode(r.t1)},
+            {"t0", encode(r.t0)},
+            {"t1", encode(r.t1)},
             {"t0_boundary", encode(r.t0_boundary)},
             {"t1_boundary", encode(r.t1_boundary)},
-            {"p0", wire::encode(r.p0)},
-            {"p1", wire::encode(r.p1)},
+            {"p0", encode(r.p0)},
+            {"p1", encode(r.p1)},
             {"reject_boundary", encode(r.reject_boundary)}};
 }
 
@@ -88,7 +91,7 @@ void register_clip_ops(OpTable &ops) {
         Point2 p = point(a, "point");
         Window w = window(a, "window");
         Window v = window(a, "viewport");
-        return wire::encode(window_to_viewport(p, w, v));
+        return encode(window_to_viewport(p, w, v));
     };
 }
 

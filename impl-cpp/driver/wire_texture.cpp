@@ -7,30 +7,16 @@ namespace cgref::wire {
 
 namespace {
 
-Vec3 vector3(const json &args, const std::string &name) {
-    std::array<double, 3> c = vec3(args, name);
-    return {c[0], c[1], c[2]};
-}
+// The overloads below add to wire.h's encode (double, Point2, Vec3, optional), not hide them.
+using wire::encode;
 
-TextureMode mode(const json &args) {
-    return enumeration(args, "mode", {"lecture", "periodic"}) == "lecture" ? TextureMode::Lecture
-                                                                           : TextureMode::Periodic;
-}
-
-SphereVariant variant(const json &args) {
-    return enumeration(args, "variant", {"lecture", "atan2"}) == "lecture"
-               ? SphereVariant::Lecture
-               : SphereVariant::Atan2;
-}
+constexpr TextureMode kModes[] = {TextureMode::Lecture, TextureMode::Periodic};
+constexpr SphereVariant kVariants[] = {SphereVariant::Lecture, SphereVariant::Atan2};
 
 json encode(const Texel &t) { return json::array({t.h, t.v}); }
 
-json encode(const Vec3 &a) {
-    return json::array({wire::encode(a.x), wire::encode(a.y), wire::encode(a.z)});
-}
-
 json encode(const RGB &c) {
-    return json::array({wire::encode(c.r), wire::encode(c.g), wire::encode(c.b)});
+    return json::array({encode(c.r), encode(c.g), encode(c.b)});
 }
 
 json encode(const PlaneBasis &b) {
@@ -39,8 +25,8 @@ json encode(const PlaneBasis &b) {
 
 json encode(const TriangleUV &r) {
     json bary = json::array();
-    for (double w : r.bary) bary.push_back(wire::encode(w));
-    return {{"bary", bary}, {"uv", wire::encode(r.uv)}, {"inside", r.inside}};
+    for (double w : r.bary) bary.push_back(encode(w));
+    return {{"bary", bary}, {"uv", encode(r.uv)}, {"inside", r.inside}};
 }
 
 }  // namespace
@@ -52,13 +38,13 @@ json encode(const TriangleUV &r) {
 void register_texture_ops(OpTable &ops) {
     ops["texture.stripes"] = [](const json &a) {
         double x = number(a, "x");
-        TextureMode m = mode(a);
+        TextureMode m = enumeration(a, "mode", kModes);
         return json(to_string(stripes(x, m)));
     };
     ops["texture.checks"] = [](const json &a) {
         double x = number(a, "x");
         double y = number(a, "y");
-        TextureMode m = mode(a);
+        TextureMode m = enumeration(a, "mode", kModes);
         return json(to_string(checks(x, y, m)));
     };
     ops["texture.tile"] = [](const json &a) {
@@ -66,7 +52,7 @@ void register_texture_ops(OpTable &ops) {
         double y = number(a, "y");
         int64_t width = integer(a, "width");
         int64_t height = integer(a, "height");
-        TextureMode m = mode(a);
+        TextureMode m = enumeration(a, "mode", kModes);
         return encode(tile(x, y, width, height, m));
     };
     ops["texture.stretch"] = [](const json &a) {
@@ -85,35 +71,35 @@ void register_texture_ops(OpTable &ops) {
         return encode(sample(img, h, v, full_factor));
     };
     ops["uv.plane_basis"] = [](const json &a) {
-        Vec3 n = vector3(a, "n");
-        Vec3 p0 = vector3(a, "p0");
-        Vec3 p1 = vector3(a, "p1");
+        Vec3 n = vec3(a, "n");
+        Vec3 p0 = vec3(a, "p0");
+        Vec3 p1 = vec3(a, "p1");
         return encode(plane_basis(n, p0, p1));
     };
     ops["uv.plane_coords"] = [](const json &a) {
-        Vec3 p = vector3(a, "p");
-        Vec3 p0 = vector3(a, "p0");
-        Vec3 u = vector3(a, "u");
-        Vec3 v = vector3(a, "v");
-        return wire::encode(plane_coords(p, p0, u, v));
+        Vec3 p = vec3(a, "p");
+        Vec3 p0 = vec3(a, "p0");
+        Vec3 u = vec3(a, "u");
+        Vec3 v = vec3(a, "v");
+        return encode(plane_coords(p, p0, u, v));
     };
     ops["uv.triangle"] = [](const json &a) {
-        Vec3 va = vector3(a, "a");
-        Vec3 vb = vector3(a, "b");
-        Vec3 vc = vector3(a, "c");
-        Vec3 p = vector3(a, "p");
+        Vec3 va = vec3(a, "a");
+        Vec3 vb = vec3(a, "b");
+        Vec3 vc = vec3(a, "c");
+        Vec3 p = vec3(a, "p");
         Point2 ta = point(a, "ta");
         Point2 tb = point(a, "tb");
         Point2 tc = point(a, "tc");
         return encode(triangle(va, vb, vc, p, ta, tb, tc));
     };
     ops["uv.sphere"] = [](const json &a) {
-        Vec3 center = vector3(a, "center");
+        Vec3 center = vec3(a, "center");
         double radius = number(a, "radius");
-        Vec3 pt = vector3(a, "point");
+        Vec3 pt = vec3(a, "point");
         int64_t width = integer(a, "width");
         int64_t height = integer(a, "height");
-        SphereVariant var = variant(a);
+        SphereVariant var = enumeration(a, "variant", kVariants);
         return encode(sphere(center, radius, pt, width, height, var));
     };
 }

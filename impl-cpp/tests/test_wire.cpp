@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cgref/bump.h"
 #include "cgref/errors.h"
 #include "protocol.h"
 #include "wire.h"
@@ -53,7 +54,7 @@ TEST(Wire, Shapes) {
     Window w = window(args, "w");
     EXPECT_EQ(w.xmin, 0.0);
     EXPECT_EQ(w.ymax, 3.0);
-    EXPECT_EQ(vec3(args, "q")[2], 3.0);
+    EXPECT_EQ(vec3(args, "q").z, 3.0);
     EXPECT_EQ(error_code([&] { point(args, "q"); }), "invalid_argument");    // 3 numbers
     EXPECT_EQ(error_code([&] { vec3(args, "p"); }), "invalid_argument");     // 2 numbers
     EXPECT_EQ(error_code([&] { window(args, "bad_w"); }), "invalid_argument");
@@ -61,8 +62,11 @@ TEST(Wire, Shapes) {
     EXPECT_EQ(error_code([&] { point(args, "missing"); }), "invalid_argument");
     EXPECT_EQ(error_code([&] { point(json(nullptr), "p"); }), "invalid_argument");
     EXPECT_EQ(error_code([&] { point(json::array(), "p"); }), "invalid_argument");
-    EXPECT_EQ(enumeration(json::parse(R"({"m": "wrap"})"), "m", {"clamp", "wrap"}), "wrap");
-    EXPECT_EQ(error_code([&] { enumeration(json::parse(R"({"m": "x"})"), "m", {"clamp"}); }),
+    constexpr bump::Edge edges[] = {bump::Edge::Clamp, bump::Edge::Wrap};
+    EXPECT_EQ(enumeration(json::parse(R"({"m": "wrap"})"), "m", edges), bump::Edge::Wrap);
+    EXPECT_EQ(error_code([&] { enumeration(json::parse(R"({"m": "x"})"), "m", edges); }),
+              "invalid_argument");
+    EXPECT_EQ(error_code([&] { enumeration(json::parse(R"({"m": 1})"), "m", edges); }),
               "invalid_argument");
 }
 
