@@ -1,6 +1,8 @@
 // The strict/tolerant comparators of spec/numerics.md#comparators, and the catalogue's
 // per-field comparator declarations (spec/ops.json, spec/ops/*.json), for the in-process
-// vector test. The runner has its own implementation (runner/cgspec/compare.py).
+// vector test, in-process. The runner's implementation (runner/cgspec/compare.py) and the
+// Rust copy (impl-rust/cgref-driver/tests/vectors.rs) pass the same comparator vectors,
+// spec/comparators.json (test_compare.cpp).
 #pragma once
 
 #include <cstdint>

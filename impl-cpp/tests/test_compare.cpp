@@ -1,5 +1,9 @@
-// The test harness's comparators (spec/numerics.md#comparators).
+// The test harness's comparators (spec/numerics.md#comparators), on the comparator
+// vectors every implementation of them shares (spec/comparators.json) and on a few
+// properties of the double comparison itself.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -65,6 +69,25 @@ TEST(Compare, SubsetRuleAtEveryDepth) {
     EXPECT_TRUE(cgtest::compare_result(json::parse(R"([{"a": "x"}, {"b": 2.5}])"), got, type, cat).empty());
     EXPECT_FALSE(cgtest::compare_result(json::parse(R"([{"a": "x"}])"), got, type, cat).empty());
     EXPECT_FALSE(cgtest::compare_result(json::parse(R"([{"a": "x"}, {"a": "z"}])"), got, type, cat).empty());
+}
+
+// spec/comparators.json: the runner's compare.py and the Rust copy pass the same file.
+TEST(Compare, SharedComparatorVectors) {
+    std::ifstream in(std::filesystem::path(CGSPEC_ROOT) / "spec" / "comparators.json");
+    ASSERT_TRUE(in) << "cannot read spec/comparators.json";
+    const json doc = json::parse(in);
+    cgtest::Catalogue cat;
+    cat.defaults = doc.at("defaults");
+    size_t checked = 0;
+    for (const json &c : doc.at("cases")) {
+        const std::string level = c.at("level").get<std::string>();
+        auto diffs = cgtest::compare_result(c.at("want"), c.at("got"), c.at("type"), cat, level);
+        EXPECT_EQ(diffs.empty(), c.at("pass").get<bool>())
+            << c.at("id").get<std::string>() << ": " << c.at("description").get<std::string>()
+            << (diffs.empty() ? std::string() : " first diff: " + diffs.front());
+        ++checked;
+    }
+    EXPECT_GT(checked, 50u);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 """Every shared vector whose op cgref implements, run in-process through the wire layer.
 
-Results are compared with the runner's comparators (implemented once, in cgspec.compare)
+Results are compared with the runner's comparators (cgspec.compare; the C++ and Rust tests carry copies)
 at the strict level, exactly as `cgspec run` would compare them over the protocol.
 """
 

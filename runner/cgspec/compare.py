@@ -1,7 +1,13 @@
-"""The named comparators of spec/numerics.md#comparators, implemented once.
+"""The named comparators of spec/numerics.md#comparators, the runner's implementation.
 
 `compare(want, got, node, level)` walks the catalogue's result type tree alongside the
 expected value and returns the differences; an empty list means the result matches.
+
+The C++ and Rust references carry their own copies (impl-cpp/tests/compare.cpp,
+impl-rust/cgref-driver/tests/vectors.rs) because each language's native tests load the
+vectors in-process, without Python. The three are held together by one file of comparator
+vectors, spec/comparators.json, that each test suite loads and must agree on
+(runner/tests/test_compare.py here).
 """
 
 from __future__ import annotations
@@ -91,8 +97,8 @@ class _Walker:
             n = 2 if t == "point" else 3
             self.sequence(want, got, [{"type": "number"}] * n, cmp, path)
         elif t == "array" and isinstance(want, list):
-            item = node.get("items", {})
-            self.sequence(want, got, [item] * len(want), cmp, path)
+            n = node.get("length", len(want))
+            self.sequence(want, got, [node.get("items", {})] * n, cmp, path)
         elif t == "object" and isinstance(want, dict):
             if not isinstance(got, dict):
                 self.diffs.append(Diff(path, want, got, "exact", "expected an object"))
@@ -104,7 +110,7 @@ class _Walker:
                 else:
                     self.node(w, got[key], fields.get(key, {}), cmp, _fmt(path, key))
         elif t == "int":
-            ok = isinstance(got, int) and not isinstance(got, bool) and got == want
+            ok = all(isinstance(v, int) and not isinstance(v, bool) for v in (want, got)) and got == want
             if not ok:
                 self.diffs.append(Diff(path, want, got, "exact", "integers differ" if isinstance(got, int) else "expected an integer"))
         else:  # bool, string, image, base64, or anything without a finer rule: JSON equality
@@ -121,7 +127,8 @@ class _Walker:
             self.diffs.append(Diff(path, want, got, cmp, reason, d))
 
     def sequence(self, want: Any, got: Any, items: list[dict[str, Any]], cmp: str, path: str) -> None:
-        if not isinstance(got, list) or not isinstance(want, list) or len(got) != len(want):
+        """Arrays of equal length, and of the length the type declares (items)."""
+        if not isinstance(got, list) or not isinstance(want, list) or not len(got) == len(want) == len(items):
             self.diffs.append(Diff(path, want, got, "exact", "array lengths differ"))
             return
         for i, (w, g, item) in enumerate(zip(want, got, items)):
@@ -145,8 +152,10 @@ class _Walker:
             self.diffs.append(Diff(path, want, got, "exact", "values differ"))
 
 
-def compare(want: Any, got: Any, result_node: dict[str, Any], level: str) -> list[Diff]:
-    """Differences between an expected value and a result under the level's comparators."""
+def compare(want: Any, got: Any, result_node: dict[str, Any], level: str,
+            default: Optional[str] = None) -> list[Diff]:
+    """Differences between an expected value and a result under the level's comparators
+    (`default`: the comparator of a field that declares none; the catalogue's by default)."""
     w = _Walker(level)
-    w.node(want, got, result_node, catalogue().default_comparator(level), "")
+    w.node(want, got, result_node, default or catalogue().default_comparator(level), "")
     return w.diffs

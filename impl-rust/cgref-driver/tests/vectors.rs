@@ -1,7 +1,9 @@
 //! The shared vectors (spec/cases.md), run in-process through the wire layer and compared
 //! at the strict level with the comparators the catalogue declares
-//! (spec/numerics.md#comparators; the runner's `runner/cgspec/compare.py` is the other
-//! implementation of the same rules).
+//! (spec/numerics.md#comparators). The comparators are this language's own copy of the
+//! runner's `runner/cgspec/compare.py` (as `impl-cpp/tests/compare.cpp` is C++'s), since
+//! the vectors are checked in-process; all three pass the shared comparator vectors of
+//! `spec/comparators.json`.
 //!
 //! Every `*.json` under the repo's `cases/` is loaded, or under `$CGSPEC_CASES` (a folder
 //! or one file) when set. Cases of ops this implementation does not have are skipped and
@@ -150,11 +152,12 @@ fn field(path: &str, key: &str) -> String {
 }
 
 /// Walks the catalogue's result type tree alongside `want`, collecting differences.
-struct Walker {
+struct Walker<'a> {
+    level: &'a str,
     diffs: Vec<String>,
 }
 
-impl Walker {
+impl Walker<'_> {
     fn diff(&mut self, path: &str, want: &Value, got: &Value, why: &str) {
         let at = if path.is_empty() { "result" } else { path };
         self.diffs.push(format!("{at}: want {want}, got {got} ({why})"));
@@ -162,7 +165,7 @@ impl Walker {
 
     fn node(&mut self, want: &Value, got: &Value, node: &Value, cmp: &str, path: &str) {
         // A node's comparator is inherited by everything below it.
-        let cmp = node["compare"][LEVEL].as_str().unwrap_or(cmp);
+        let cmp = node["compare"][self.level].as_str().unwrap_or(cmp);
         match (want, got) {
             (Value::Null, Value::Null) => return,
             (Value::Null, _) => return self.diff(path, want, got, "expected null"),
@@ -176,6 +179,7 @@ impl Walker {
             Some("vec3") => self.sequence(want, got, &[&number; 3], cmp, path),
             Some("array") if want.is_array() => {
                 let n = want.as_array().unwrap().len();
+                let n = node["length"].as_u64().map_or(n, |declared| declared as usize);
                 self.sequence(want, got, &vec![&node["items"]; n], cmp, path)
             }
             Some("object") if want.is_object() => {
@@ -257,9 +261,10 @@ impl Walker {
     }
 }
 
-/// The differences of `got` from `want` under the catalogue's strict comparators.
-fn compare(want: &Value, got: &Value, result: &Value, default: &str) -> Vec<String> {
-    let mut w = Walker { diffs: Vec::new() };
+/// The differences of `got` from `want` under the comparators of `level`; `default` is
+/// the comparator of a field that declares none.
+fn compare(want: &Value, got: &Value, result: &Value, level: &str, default: &str) -> Vec<String> {
+    let mut w = Walker { level, diffs: Vec::new() };
     w.node(want, got, result, default, "");
     w.diffs
 }
@@ -308,7 +313,7 @@ fn run_case(table: &OpTable, cat: &Catalogue, op: &str, case: &Value) -> Option<
         Ok(got) => {
             let null = Value::Null;
             let result = cat.results.get(op).unwrap_or(&null);
-            let diffs = compare(want, &got, result, &cat.default);
+            let diffs = compare(want, &got, result, LEVEL, &cat.default);
             (!diffs.is_empty()).then(|| {
                 format!("expected {want}\n    got      {got}\n    {}", diffs.join("\n    "))
             })
@@ -390,34 +395,20 @@ fn every_op_is_in_the_catalogue() {
     assert!(missing.is_empty(), "ops not in spec/ops/*.json: {missing:?}");
 }
 
+/// spec/comparators.json: the runner's compare.py and the C++ copy pass the same file.
 #[test]
-fn comparators() {
-    let v = |s: &str| serde_json::from_str::<Value>(s).unwrap();
-    let number = v(r#"{"type": "number"}"#);
-    let ulps = v(r#"{"type": "number", "compare": {"strict": "ulps:1"}}"#);
-    // exact: bits, so -0.0 != 0.0; an integer token in `expect` is a double.
-    assert!(compare(&v("0.5"), &v("0.5"), &number, "exact").is_empty());
-    assert!(!compare(&v("0.0"), &v("-0.0"), &number, "exact").is_empty());
-    assert!(compare(&v("5"), &v("5.0"), &number, "exact").is_empty());
-    assert!(!compare(&v("5"), &v("\"NaN\""), &number, "exact").is_empty());
-    // ulps:1: one representable double apart passes, two fail, ±0 are 0 apart.
-    assert!(compare(&v("1.0"), &v("1.0000000000000002"), &ulps, "exact").is_empty());
-    assert!(!compare(&v("1.0"), &v("1.0000000000000004"), &ulps, "exact").is_empty());
-    assert!(compare(&v("0.0"), &v("-0.0"), &ulps, "exact").is_empty());
-    assert!(compare(&v("5e-324"), &v("-0.0"), &ulps, "exact").is_empty());
-    assert!(!compare(&v("5e-324"), &v("-5e-324"), &ulps, "exact").is_empty());
-    // The subset rule at every depth, the inherited comparator, ints exact.
-    let obj = v(r#"{"type": "object", "compare": {"strict": "ulps:1"}, "fields": {
-        "n": {"type": "int"}, "p": {"type": "point"},
-        "steps": {"type": "array", "items": {"type": "object", "fields": {"point": {"type": "point"}}}}}}"#);
-    let got =
-        v(r#"{"n": 3, "p": [1.0, 2.0], "steps": [{"point": [1.0, 2.0], "x": 1}], "extra": true}"#);
-    assert!(compare(&v(r#"{"n": 3}"#), &got, &obj, "exact").is_empty());
-    assert!(compare(&v(r#"{"steps": [{"point": [1.0000000000000002, 2]}]}"#), &got, &obj, "exact")
-        .is_empty());
-    assert!(!compare(&v(r#"{"steps": []}"#), &got, &obj, "exact").is_empty());
-    assert!(!compare(&v(r#"{"n": 3.0}"#), &v(r#"{"n": 3.0}"#), &obj, "exact").is_empty());
-    assert!(!compare(&v(r#"{"p": [1, 2, 3]}"#), &got, &obj, "exact").is_empty());
-    assert!(!compare(&v(r#"{"p": null}"#), &got, &obj, "exact").is_empty());
-    assert!(!compare(&v(r#"{"missing": 1}"#), &got, &obj, "exact").is_empty());
+fn shared_comparator_vectors() {
+    let doc = read_json(&repo_root().join("spec").join("comparators.json"));
+    let cases = doc["cases"].as_array().expect("cases");
+    let mut wrong = Vec::new();
+    for c in cases {
+        let level = c["level"].as_str().expect("level");
+        let default = doc["defaults"][level].as_str().expect("defaults");
+        let diffs = compare(&c["want"], &c["got"], &c["type"], level, default);
+        if diffs.is_empty() != c["pass"].as_bool().expect("pass") {
+            wrong.push(format!("{}: {} {diffs:?}", c["id"], c["description"]));
+        }
+    }
+    assert!(cases.len() > 50, "only {} comparator vectors", cases.len());
+    assert!(wrong.is_empty(), "comparator vectors this copy gets wrong:\n{}", wrong.join("\n"));
 }
