@@ -37,6 +37,7 @@ add_library(cgref_wire STATIC
   driver/wire.cpp
   driver/wire_clip.cpp
   driver/wire_texture.cpp
+  driver/wire_uv.cpp
   driver/wire_bump.cpp
   driver/wire_ppm.cpp
   driver/protocol.cpp)

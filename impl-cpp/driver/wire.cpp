@@ -114,12 +114,14 @@ json encode(double v) {
 
 json encode(const Point2 &p) { return json::array({encode(p.x), encode(p.y)}); }
 json encode(const Vec3 &a) { return json::array({encode(a.x), encode(a.y), encode(a.z)}); }
+json encode(const Texel &t) { return json::array({t.h, t.v}); }
 
 const OpTable &op_table() {
     static const OpTable table = [] {
         OpTable ops;
         register_clip_ops(ops);
         register_texture_ops(ops);
+        register_uv_ops(ops);
         register_bump_ops(ops);
         register_ppm_ops(ops);
         // Later areas: ...

@@ -15,6 +15,7 @@
 #include "cgref/clip.h"
 #include "cgref/errors.h"
 #include "cgref/image.h"
+#include "cgref/texture.h"  // Texel: texture.tile, texture.stretch and uv.sphere
 #include "cgref/vec3.h"
 
 namespace cgref::wire {
@@ -70,6 +71,7 @@ E enumeration(const json &args, const std::string &name, const E (&values)[N]) {
 json encode(double v);
 json encode(const Point2 &p);
 json encode(const Vec3 &a);
+json encode(const Texel &t);  // [h, v], integers
 template <typename T>
 json encode(const std::optional<T> &v) {
     return v ? encode(*v) : json(nullptr);
@@ -78,7 +80,8 @@ json encode(const std::optional<T> &v) {
 // --- The op table. ---
 
 void register_clip_ops(OpTable &ops);
-void register_texture_ops(OpTable &ops);  // texture.* and uv.*
+void register_texture_ops(OpTable &ops);
+void register_uv_ops(OpTable &ops);
 void register_bump_ops(OpTable &ops);
 void register_ppm_ops(OpTable &ops);
 

@@ -6,7 +6,7 @@ namespace cgref::wire {
 
 namespace {
 
-// The overloads below add to wire.h's encode (double, Point2, Vec3, optional), not hide them.
+// The encode overloads below extend wire.h's (double, Point2, Vec3, Texel, optional).
 using wire::encode;
 
 json encode(Boundary b) { return to_string(b); }

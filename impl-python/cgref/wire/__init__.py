@@ -12,10 +12,11 @@ from . import bump as _bump
 from . import clip as _clip
 from . import ppm as _ppm
 from . import texture as _texture
+from . import uv as _uv
 from .codec import encode
 
 OPS: dict[str, Callable[[dict[str, Any]], Any]] = {}
-for _area in (_clip, _bump, _texture, _ppm):
+for _area in (_clip, _bump, _texture, _uv, _ppm):
     OPS.update(_area.OPS)
 
 

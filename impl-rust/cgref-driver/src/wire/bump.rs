@@ -9,18 +9,17 @@ use cgref::bump::{
     self, BlinnNormal, Bump, Edge, ExactNormal, Form, Frame, FrameParams, ImageGradient, Pattern,
     Surface,
 };
-use cgref::vec3::Vec3;
 use cgref::{CgError, Result};
 use serde_json::Value;
 
 pub fn register(table: &mut OpTable) {
     table.insert("bump.blinn_normal", |a| {
-        let (pu, pv, bu, bv) = (v3(a, "pu")?, v3(a, "pv")?, number(a, "bu")?, number(a, "bv")?);
+        let (pu, pv, bu, bv) = (vec3(a, "pu")?, vec3(a, "pv")?, number(a, "bu")?, number(a, "bv")?);
         let form = Form::from_name(enumeration(a, "form", &Form::ALL.map(Form::as_str))?)?;
         Ok(bump::blinn_normal(pu, pv, bu, bv, form)?.to_json())
     });
     table.insert("bump.exact_normal", |a| {
-        let (pu, pv, nu, nv) = (v3(a, "pu")?, v3(a, "pv")?, v3(a, "nu")?, v3(a, "nv")?);
+        let (pu, pv, nu, nv) = (vec3(a, "pu")?, vec3(a, "pv")?, vec3(a, "nu")?, vec3(a, "nv")?);
         let (b, bu, bv) = (number(a, "b")?, number(a, "bu")?, number(a, "bv")?);
         Ok(bump::exact_normal(pu, pv, nu, nv, b, bu, bv)?.to_json())
     });
@@ -34,7 +33,7 @@ pub fn register(table: &mut OpTable) {
         Ok(bump::pattern(name, number(a, "uu")?, number(a, "vv")?)?.to_json())
     });
     table.insert("bump.apply", |a| {
-        let (n, du, dv) = (v3(a, "n")?, v3(a, "du")?, v3(a, "dv")?);
+        let (n, du, dv) = (vec3(a, "n")?, vec3(a, "du")?, vec3(a, "dv")?);
         Ok(bump::apply(n, du, dv, number(a, "bu")?, number(a, "bv")?)?.to_json())
     });
     table.insert("bump.image_gradient", |a| {
@@ -43,11 +42,6 @@ pub fn register(table: &mut OpTable) {
         let edge = Edge::from_name(enumeration(a, "edge", &Edge::ALL.map(Edge::as_str))?)?;
         Ok(bump::image_gradient(&img, u, v, scale, edge)?.to_json())
     });
-}
-
-/// A `vec3` argument as the library's [`Vec3`].
-fn v3(a: &Value, name: &str) -> Result<Vec3> {
-    vec3(a, name).map(Vec3::from)
 }
 
 /// `surface` and the `params` it reads (spec/bump.md#frame-params): `params` must be an

@@ -129,9 +129,9 @@ pub fn point(args: &Value, name: &str) -> Result<Point2> {
     Ok(Point2::new(x, y))
 }
 
-/// A `vec3` argument: `[x, y, z]`.
-pub fn vec3(args: &Value, name: &str) -> Result<[f64; 3]> {
-    as_vector(arg(args, name)?, name)
+/// A `vec3` argument, `[x, y, z]`, as the library's [`Vec3`].
+pub fn vec3(args: &Value, name: &str) -> Result<Vec3> {
+    as_vector(arg(args, name)?, name).map(Vec3::from)
 }
 
 /// An `image` argument.
@@ -301,7 +301,7 @@ mod tests {
         let p = point(&args, "p").unwrap();
         assert_eq!((p.x, p.y.to_bits()), (1.0, (-0.0f64).to_bits()));
         assert_eq!(point(&args, "q").unwrap_err().code, ErrorCode::InvalidArgument);
-        assert_eq!(vec3(&args, "q"), Ok([1.0, 2.0, 3.0]));
+        assert_eq!(vec3(&args, "q"), Ok(Vec3::new(1.0, 2.0, 3.0)));
         let w = window(&args, "w").unwrap();
         assert_eq!((w.xmin, w.ymin, w.xmax, w.ymax), (0.0, 1.0, 2.0, f64::INFINITY));
         assert_eq!(window(&args, "p").unwrap_err().code, ErrorCode::InvalidArgument);

@@ -8,6 +8,7 @@ pub mod clip;
 pub mod codec;
 pub mod ppm;
 pub mod texture;
+pub mod uv;
 
 use cgref::Result;
 use serde_json::Value;
@@ -25,6 +26,7 @@ pub fn op_table() -> OpTable {
     bump::register(&mut table);
     clip::register(&mut table);
     texture::register(&mut table);
+    uv::register(&mut table);
     ppm::register(&mut table);
     table
 }
