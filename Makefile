@@ -98,10 +98,11 @@ conformance: venv build ## build the three references, run every vector on each,
 	$(CGSPEC) run $(IMPLS) --quiet --max-failures 10
 
 # --- vectors --------------------------------------------------------------------------
-VECTOR_AREAS := $(patsubst runner/cgspec/vectors/hand_%.py,%,$(wildcard runner/cgspec/vectors/hand_*.py))
+VECTOR_AREAS ?=
 
+# The areas are cgspec.vectors.AREAS (each exports its case files); VECTOR_AREAS="clip uv" picks some.
 vectors: venv apt-deps ## regenerate the generated vector files in cases/ (deterministic)
-	@for area in $(VECTOR_AREAS); do echo "generating $$area"; $(PY) -m cgspec.vectors.$$area; done
+	$(PY) -m cgspec.vectors $(VECTOR_AREAS)
 
 vectors-check: vectors ## make vectors, then fail if cases/ differs from what is committed
 	@git diff --exit-code --stat -- cases/ || { echo "cases/ differs from what the generators write: run make vectors and commit"; exit 1; }

@@ -93,6 +93,9 @@ def validate_files(files: list[Path], cat: Catalogue | None = None) -> tuple[lis
             continue
         if doc["spec"].split("#")[0] != op.spec.split("#")[0]:
             problems.append(Problem(name, "spec", f"{doc['spec']} is not the op's chapter ({op.spec})"))
+        if "case_count" in doc and doc["case_count"] != len(doc["cases"]):
+            problems.append(Problem(name, "case_count", f"the header says {doc['case_count']} cases, "
+                                                        f"the file holds {len(doc['cases'])}"))
         expect_v = Draft202012Validator(type_schema(op.result, result=True), registry=registry)
         args_v = Draft202012Validator(args_schema(op.args), registry=registry)
         notes = doc.get("notes", {})

@@ -1,5 +1,6 @@
-"""cases/bump/*.json: hand cases agree with the oracle, the files are what the generator
-writes (byte for byte), they validate, and each op has enough cases of each kind."""
+"""cases/bump/*.json: hand cases agree with the oracle, they validate, and each op has
+enough cases of each kind (that the files are what the generator writes:
+test_vectors_regenerate.py)."""
 
 from __future__ import annotations
 
@@ -63,14 +64,6 @@ def test_oracle_cases_are_the_oracles(name):
             assert c.get("expect_error") == e.code, c["id"]
             continue
         assert c["expect"] == got, c["id"]
-
-
-def test_regeneration_is_byte_identical(tmp_path, monkeypatch):
-    monkeypatch.setattr(common, "CASES", tmp_path)
-    G.main()
-    for name in FILES:
-        want = (CASES / "bump" / f"{name}.json").read_bytes()
-        assert (tmp_path / "bump" / f"{name}.json").read_bytes() == want, name
 
 
 @pytest.mark.parametrize("name", FILES)

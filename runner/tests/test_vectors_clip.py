@@ -3,7 +3,7 @@
 (a) every hand case's literal expectation agrees with the oracle's spec-pipeline emulation
     (a cross-check of the hand work: a disagreement means the hand working, the oracle or
     the spec is wrong, and is resolved by finding out which);
-(b) the generator rewrites the committed files byte for byte;
+(b) the generator rewrites the committed files byte for byte (test_vectors_regenerate.py);
 (c) every file validates against spec/schema/cases.schema.json, and success-case args
     match the declared argument types of spec/schema/types.schema.json;
 (d) each op has >= 30 hand cases, clip.cohen_sutherland and clip.liang_barsky >= 1000
@@ -112,19 +112,6 @@ def test_hand_knife_edges_acceptable_is_the_exact_outcome(op, case):
 def test_hand_cases_are_marked_hand():
     for _op, c in HAND_CASES:
         assert c["provenance"] == "hand" and c["description"]
-
-
-# ---------------------------------------------------------------------------------------
-# (b) regeneration is byte-identical
-# ---------------------------------------------------------------------------------------
-
-def test_regeneration_is_byte_identical(tmp_path, monkeypatch):
-    monkeypatch.setattr(common, "CASES", tmp_path)
-    gen.main()
-    for name in CLIP_FILES:
-        fresh = (tmp_path / "clip" / name).read_bytes()
-        committed = (CASES / "clip" / name).read_bytes()
-        assert fresh == committed, f"cases/clip/{name} is not what the generator writes"
 
 
 # ---------------------------------------------------------------------------------------

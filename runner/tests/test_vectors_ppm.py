@@ -2,7 +2,7 @@
 
 (a) every hand case's literal expectation (image, or error code and detail) agrees with
     the independent oracle (cgspec.oracle.ppm);
-(b) the generator rewrites the committed file byte for byte;
+(b) the generator rewrites the committed file byte for byte (test_vectors_regenerate.py);
 (c) the file validates against spec/schema/cases.schema.json, success args are base64
     and every expected image matches the image type;
 (d) counts: >= 25 hand cases covering every malformed detail and every choice of
@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import base64
 import json
-import shutil
 from typing import Any
 
 import pytest
@@ -24,9 +23,7 @@ from referencing import Registry, Resource
 
 from cgspec.oracle import ppm as oracle
 from cgspec.paths import CASES, SPEC
-from cgspec.vectors import common
 from cgspec.vectors import hand_ppm
-from cgspec.vectors import ppm as gen
 
 DETAILS = ("bad_magic", "bad_header", "maxval_out_of_range", "sample_exceeds_maxval", "truncated", "too_large")
 CHOICE_FLAGS = ("vt-ff", "comment-after-maxval", "comment-in-token", "comment-after-magic", "comment-in-raster",
@@ -64,18 +61,6 @@ def test_committed_hand_cases_are_the_literal_ones():
     committed = {c["id"]: c for c in load()["cases"]}
     for c in hand_ppm.ALL:
         assert committed[c["id"]] == json.loads(json.dumps(c))
-
-
-# (b) ---------------------------------------------------------------------------------
-
-@pytest.mark.skipif(shutil.which("pnmtopnm") is None or shutil.which("pnmtoplainpnm") is None,
-                    reason="netpbm is not installed (apt-get install netpbm; make apt-deps installs it)")
-def test_regeneration_is_byte_identical(tmp_path, monkeypatch):
-    monkeypatch.setattr(common, "CASES", tmp_path)
-    gen.main()
-    fresh = (tmp_path / "ppm" / "decode.json").read_bytes()
-    committed = (CASES / "ppm" / "decode.json").read_bytes()
-    assert fresh == committed, "cases/ppm/decode.json is not what the generator writes"
 
 
 # (c) ---------------------------------------------------------------------------------

@@ -1,4 +1,4 @@
-"""`python -m cgspec.vectors.bump` rewrites cases/bump/*.json deterministically.
+"""The bump area's vector files, cases/bump/*.json (`python -m cgspec.vectors bump`), deterministic.
 
 Hand cases come from hand_bump.py (literal data). Oracle cases are generated here from
 seeded pseudo-random inputs, with every expected value computed by cgspec.oracle.bump:
@@ -16,7 +16,7 @@ import random
 from typing import Any, Iterator
 
 from ..oracle import bump as O
-from .common import enc, write_case_file
+from .common import CaseFile, enc, used_notes
 from . import hand_bump as H
 
 SPEC = "spec/bump.md"
@@ -313,22 +313,13 @@ FILES = {
 }
 
 
-def build(name: str) -> tuple[str, str, dict[str, str], list[dict[str, Any]]]:
+def case_file(name: str) -> CaseFile:
     op, anchor, hand, gen = FILES[name]
     cases = list(hand) + gen()
-    used = {f for c in cases for f in c.get("flags", [])}
-    notes = {k: v for k, v in {**NOTES_ORACLE, **H.NOTES[name]}.items() if k in used}
-    return op, f"{SPEC}#{anchor}", notes, cases
+    notes = used_notes({**NOTES_ORACLE, **H.NOTES[name]}, cases)
+    return CaseFile(f"bump/{name}.json", op, f"{SPEC}#{anchor}", notes, cases)
 
 
-def main() -> int:
-    for name in FILES:
-        op, spec, notes, cases = build(name)
-        path = write_case_file(f"bump/{name}.json", op, spec, notes, cases)
-        hand = sum(1 for c in cases if c["provenance"] == "hand")
-        print(f"{path}: {hand} hand, {len(cases) - hand} oracle")
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
+def case_files() -> list[CaseFile]:
+    """Every bump file, hand cases first."""
+    return [case_file(name) for name in FILES]

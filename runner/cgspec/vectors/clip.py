@@ -1,4 +1,4 @@
-"""Generate cases/clip/*.json: `python -m cgspec.vectors.clip`.
+"""The clip area's vector files, cases/clip/*.json (`python -m cgspec.vectors clip`).
 
 Each file holds the hand cases of hand_clip.py first (literal data), then oracle cases
 drawn by fixed-seed `random.Random` generators, with expected values from
@@ -16,7 +16,7 @@ from typing import Any, Callable, Iterator
 from ..oracle import clip as oracle
 from ..oracle.clip import ORACLE_NAME, Win
 from . import hand_clip
-from .common import window, write_case_file
+from .common import CaseFile, used_notes, window
 
 NOTES: dict[str, str] = {
     # regions and positions
@@ -547,22 +547,10 @@ ORACLE_CASES: dict[str, Callable[[], list[dict[str, Any]]]] = {
 }
 
 
-def build() -> list[tuple[str, str, str, dict[str, str], list[dict[str, Any]]]]:
-    """(relpath, op, spec anchor, notes, cases) for every clip file, hand cases first."""
+def case_files() -> list[CaseFile]:
+    """Every clip file, hand cases first."""
     files = []
     for name, op, spec in FILES:
         cases = list(hand_clip.HAND[op]) + ORACLE_CASES[op]()
-        used = {f for c in cases for f in c.get("flags", [])}
-        notes = {k: v for k, v in NOTES.items() if k in used}
-        files.append((f"clip/{name}", op, spec, notes, cases))
+        files.append(CaseFile(f"clip/{name}", op, spec, used_notes(NOTES, cases), cases))
     return files
-
-
-def main() -> None:
-    for relpath, op, spec, notes, cases in build():
-        path = write_case_file(relpath, op, spec, notes, cases)
-        print(f"{path}: {len(cases)} cases")
-
-
-if __name__ == "__main__":
-    main()

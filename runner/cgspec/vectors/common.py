@@ -1,13 +1,35 @@
-"""Shared by the generators: JSON encoding of doubles and deterministic file writing."""
+"""Shared by the generators: the case-file record every area exports, JSON encoding of
+doubles, the hand-case constructor and deterministic file writing."""
 
 from __future__ import annotations
 
 import json
 import math
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ..paths import CASES
+from .. import __version__
+from ..paths import CASES, SPEC
+
+# The `schema` of every file written here: the $id of the vector-file schema.
+SCHEMA_ID = json.loads((SPEC / "schema" / "cases.schema.json").read_text(encoding="utf-8"))["$id"]
+
+
+@dataclass
+class CaseFile:
+    """One vector file as an area's generator builds it; `case_files()` in each area module
+    returns a list of these, and `python -m cgspec.vectors` writes them."""
+    path: str                     # under cases/, e.g. "clip/outcode.json"
+    op: str
+    spec: str                     # the spec anchor, "spec/clip.md#outcode"
+    notes: dict[str, str]         # flag -> why cases with that flag exist
+    cases: list[dict[str, Any]]   # hand cases first, then oracle cases
+
+    def write(self, generator: str) -> Path:
+        """Write cases/<path>, headed by the schema id, `generator` (the module that built
+        it) with the suite's version, and the number of cases."""
+        return write_case_file(self.path, self.op, self.spec, self.notes, self.cases, generator)
 
 
 def enc(value: Any) -> Any:
@@ -43,12 +65,18 @@ def hand(id: str, description: str, flags: list[str] | tuple[str, ...], args: di
     return c
 
 
+def used_notes(notes: dict[str, str], cases: list[dict[str, Any]]) -> dict[str, str]:
+    """The notes of the flags these cases use (an area's glossary holds every flag's)."""
+    used = {f for c in cases for f in c.get("flags", [])}
+    return {k: v for k, v in notes.items() if k in used}
+
+
 def window(xmin: float, ymin: float, xmax: float, ymax: float) -> dict[str, float]:
     return {"xmin": xmin, "ymin": ymin, "xmax": xmax, "ymax": ymax}
 
 
 def write_case_file(relpath: str, op: str, spec: str, notes: dict[str, str],
-                    cases: list[dict[str, Any]]) -> Path:
+                    cases: list[dict[str, Any]], generator: str) -> Path:
     """Write cases/<relpath> deterministically (same input, same bytes)."""
     ids = [c["id"] for c in cases]
     dup = {i for i in ids if ids.count(i) > 1}
@@ -58,7 +86,9 @@ def write_case_file(relpath: str, op: str, spec: str, notes: dict[str, str],
     missing = used - set(notes)
     if missing:
         raise ValueError(f"{relpath}: flags without a note: {sorted(missing)}")
-    doc = {"op": op, "spec": spec, "notes": dict(sorted(notes.items())), "cases": enc(cases)}
+    doc = {"schema": SCHEMA_ID, "generator": {"name": generator, "version": __version__},
+           "case_count": len(cases),
+           "op": op, "spec": spec, "notes": dict(sorted(notes.items())), "cases": enc(cases)}
     path = CASES / relpath
     path.parent.mkdir(parents=True, exist_ok=True)
     text = json.dumps(doc, indent=1, ensure_ascii=False, allow_nan=False)

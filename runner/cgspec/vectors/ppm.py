@@ -1,4 +1,4 @@
-"""Generate cases/ppm/decode.json: `python -m cgspec.vectors.ppm`.
+"""The ppm area's vector file, cases/ppm/decode.json (`python -m cgspec.vectors ppm`).
 
 The file holds the hand cases of hand_ppm.py first (literal bytes, expectations worked out
 by hand), then oracle cases drawn by fixed-seed `random.Random` generators, every
@@ -32,7 +32,7 @@ from ..oracle import ppm as oracle
 from . import hand_ppm
 from .hand_ppm import b64
 from ..paths import CASES
-from .common import write_case_file
+from .common import CaseFile
 
 OP = "ppm.decode"
 SPEC = "spec/ppm.md#decode"
@@ -429,8 +429,9 @@ def oracle_cases() -> list[dict[str, Any]]:
     return cases
 
 
-def build() -> list[dict[str, Any]]:
-    return list(hand_ppm.ALL) + oracle_cases()
+def case_files() -> list[CaseFile]:
+    """The one ppm file, hand cases first."""
+    return [CaseFile(RELPATH, OP, SPEC, NOTES, list(hand_ppm.ALL) + oracle_cases())]
 
 
 def write_fuzz_seeds(folder: str) -> None:
@@ -453,14 +454,3 @@ def write_fuzz_seeds(folder: str) -> None:
     for b in sorted(blobs):
         (out / hashlib.sha1(b).hexdigest()).write_bytes(b)
     print(f"{len(blobs)} seeds in {out}")
-
-
-def main() -> None:
-    cases = build()
-    path = write_case_file(RELPATH, OP, SPEC, NOTES, cases)
-    n_hand = sum(c["provenance"] == "hand" for c in cases)
-    print(f"{path}: {len(cases)} cases ({n_hand} hand, {len(cases) - n_hand} oracle)")
-
-
-if __name__ == "__main__":
-    main()
