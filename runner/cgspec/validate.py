@@ -27,9 +27,20 @@ class Problem:
         return f"{self.file}: {self.where}: {self.message}" if self.where else f"{self.file}: {self.message}"
 
 
-def _registry() -> Registry:
-    types = json.loads((SPEC / "schema" / "types.schema.json").read_text(encoding="utf-8"))
-    return Registry().with_resource(TYPES_ID, Resource.from_contents(types))
+def schema(name: str) -> dict[str, Any]:
+    """spec/schema/<name>."""
+    return json.loads((SPEC / "schema" / name).read_text(encoding="utf-8"))
+
+
+def schema_registry() -> Registry:
+    """The vector-file and type schemas, by their $id, for $refs between them."""
+    return Registry().with_resources([(s["$id"], Resource.from_contents(s))
+                                      for s in (schema("cases.schema.json"), schema("types.schema.json"))])
+
+
+def type_validator(name: str) -> Draft202012Validator:
+    """A validator of one type of spec/schema/types.schema.json (`point`, `image`, …)."""
+    return Draft202012Validator({"$ref": f"{TYPES_ID}#/$defs/{name}"}, registry=schema_registry())
 
 
 def type_schema(node: dict[str, Any], result: bool) -> dict[str, Any]:
@@ -69,9 +80,8 @@ def args_schema(op_args: dict[str, Any]) -> dict[str, Any]:
 def validate_files(files: list[Path], cat: Catalogue | None = None) -> tuple[list[Problem], int]:
     """(problems, number of cases checked)."""
     cat = cat or catalogue()
-    registry = _registry()
-    file_schema = json.loads((SPEC / "schema" / "cases.schema.json").read_text(encoding="utf-8"))
-    file_validator = Draft202012Validator(file_schema, registry=registry)
+    registry = schema_registry()
+    file_validator = Draft202012Validator(schema("cases.schema.json"), registry=registry)
     problems: list[Problem] = []
     seen: dict[str, str] = {}
     n = 0

@@ -20,10 +20,10 @@ from typing import Any
 
 import pytest
 from jsonschema import Draft202012Validator
-from referencing import Registry, Resource
 
 from cgspec.oracle import clip as oracle
 from cgspec.paths import CASES, SPEC
+from cgspec.validate import schema, schema_registry, type_validator
 from cgspec.vectors import clip as gen
 from cgspec.vectors import common
 from cgspec.vectors import hand_clip
@@ -118,21 +118,11 @@ def test_hand_cases_are_marked_hand():
 # (c) schemas
 # ---------------------------------------------------------------------------------------
 
-def _schema(name: str) -> dict[str, Any]:
-    return json.loads((SPEC / "schema" / name).read_text(encoding="utf-8"))
-
-
-CASES_SCHEMA = _schema("cases.schema.json")
-TYPES_SCHEMA = _schema("types.schema.json")
-REGISTRY = Registry().with_resources([
-    (CASES_SCHEMA["$id"], Resource.from_contents(CASES_SCHEMA)),
-    (TYPES_SCHEMA["$id"], Resource.from_contents(TYPES_SCHEMA)),
-])
+CASES_SCHEMA = schema("cases.schema.json")
+TYPES_SCHEMA = schema("types.schema.json")
+REGISTRY = schema_registry()
 CATALOGUE = json.loads((SPEC / "ops" / "clip.json").read_text(encoding="utf-8"))["ops"]
-
-
-def _type_validator(type_name: str) -> Draft202012Validator:
-    return Draft202012Validator({"$ref": f"{TYPES_SCHEMA['$id']}#/$defs/{type_name}"}, registry=REGISTRY)
+_type_validator = type_validator
 
 
 @pytest.mark.parametrize("name", CLIP_FILES)

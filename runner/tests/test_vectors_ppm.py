@@ -19,10 +19,10 @@ from typing import Any
 
 import pytest
 from jsonschema import Draft202012Validator
-from referencing import Registry, Resource
 
 from cgspec.oracle import ppm as oracle
 from cgspec.paths import CASES, SPEC
+from cgspec.validate import schema, schema_registry, type_validator
 from cgspec.vectors import hand_ppm
 
 DETAILS = ("bad_magic", "bad_header", "maxval_out_of_range", "sample_exceeds_maxval", "truncated", "too_large")
@@ -65,21 +65,11 @@ def test_committed_hand_cases_are_the_literal_ones():
 
 # (c) ---------------------------------------------------------------------------------
 
-def _schema(name: str) -> dict[str, Any]:
-    return json.loads((SPEC / "schema" / name).read_text(encoding="utf-8"))
-
-
-CASES_SCHEMA = _schema("cases.schema.json")
-TYPES_SCHEMA = _schema("types.schema.json")
-REGISTRY = Registry().with_resources([
-    (CASES_SCHEMA["$id"], Resource.from_contents(CASES_SCHEMA)),
-    (TYPES_SCHEMA["$id"], Resource.from_contents(TYPES_SCHEMA)),
-])
+CASES_SCHEMA = schema("cases.schema.json")
+TYPES_SCHEMA = schema("types.schema.json")
+REGISTRY = schema_registry()
 CATALOGUE = json.loads((SPEC / "ops" / "ppm.json").read_text(encoding="utf-8"))["ops"]
-
-
-def _type_validator(name: str) -> Draft202012Validator:
-    return Draft202012Validator({"$ref": f"{TYPES_SCHEMA['$id']}#/$defs/{name}"}, registry=REGISTRY)
+_type_validator = type_validator
 
 
 def test_file_validates_against_schema():

@@ -115,16 +115,9 @@ impl ToJson for ImageGradient {
 
 #[cfg(test)]
 mod tests {
-    use crate::wire::{call, op_table};
+    use crate::wire::testing::{run, INV};
     use cgref::ErrorCode;
     use serde_json::{json, Value};
-
-    fn run(op: &str, args: Value) -> Result<String, ErrorCode> {
-        let out = call(&op_table(), op, &args).expect("op registered");
-        out.map(|v| v.to_string()).map_err(|e| e.code)
-    }
-
-    const INV: Result<String, ErrorCode> = Err(ErrorCode::InvalidArgument);
 
     #[test]
     fn frame_params_and_misses_on_the_wire() {

@@ -1,6 +1,6 @@
 //! Protocol bindings of the clip ops (spec/ops/clip.json).
 
-use super::codec::{number, object, point, window, ToJson};
+use super::codec::{enum_to_json, number, object, point, window, ToJson};
 use super::OpTable;
 use cgref::clip::{
     self, Boundary, Classification, ClipStep, CohenSutherlandResult, Endpoint, LbAction,
@@ -33,15 +33,6 @@ pub fn register(table: &mut OpTable) {
     });
 }
 
-macro_rules! enum_to_json {
-    ($($t:ty),*) => {$(
-        impl ToJson for $t {
-            fn to_json(&self) -> Value {
-                Value::from(self.as_str())
-            }
-        }
-    )*};
-}
 enum_to_json!(Boundary, Endpoint, Classification, LbAction);
 
 impl ToJson for ClipStep {

@@ -171,6 +171,18 @@ impl ToJson for f64 {
     }
 }
 
+/// `ToJson` for library enums: their spec spelling (`as_str`) as a JSON string.
+macro_rules! enum_to_json {
+    ($($t:ty),*) => {$(
+        impl $crate::wire::codec::ToJson for $t {
+            fn to_json(&self) -> serde_json::Value {
+                serde_json::Value::from(self.as_str())
+            }
+        }
+    )*};
+}
+pub(crate) use enum_to_json;
+
 macro_rules! plain_to_json {
     ($($t:ty),*) => {$(
         impl ToJson for $t {

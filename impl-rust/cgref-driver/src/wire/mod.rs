@@ -35,3 +35,19 @@ pub fn op_table() -> OpTable {
 pub fn call(table: &OpTable, op: &str, args: &Value) -> Option<Result<Value>> {
     table.get(op).map(|f| f(args))
 }
+
+/// What the area modules' tests share.
+#[cfg(test)]
+pub(crate) mod testing {
+    use cgref::ErrorCode;
+    use serde_json::Value;
+
+    /// One op through the whole table: the result's JSON text, or the error's code.
+    pub fn run(op: &str, args: Value) -> Result<String, ErrorCode> {
+        let out = super::call(&super::op_table(), op, &args).expect("op registered");
+        out.map(|v| v.to_string()).map_err(|e| e.code)
+    }
+
+    /// The error of a mistyped argument.
+    pub const INV: Result<String, ErrorCode> = Err(ErrorCode::InvalidArgument);
+}

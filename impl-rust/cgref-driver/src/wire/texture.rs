@@ -4,7 +4,7 @@
 //! to right), so a mistyped argument is always `invalid_argument`, ahead of any
 //! `out_of_range` or `degenerate` the op itself raises.
 
-use super::codec::{enumeration, image, integer, number, window, ToJson};
+use super::codec::{enum_to_json, enumeration, image, integer, number, window, ToJson};
 use super::OpTable;
 use cgref::texture::{self, CheckColor, Mode, StripeColor};
 use cgref::Result;
@@ -38,33 +38,17 @@ fn mode(a: &Value) -> Result<Mode> {
     Mode::from_name(enumeration(a, "mode", &names)?)
 }
 
-macro_rules! enum_to_json {
-    ($($t:ty),*) => {$(
-        impl ToJson for $t {
-            fn to_json(&self) -> Value {
-                Value::from(self.as_str())
-            }
-        }
-    )*};
-}
 enum_to_json!(StripeColor, CheckColor);
 
 #[cfg(test)]
 mod tests {
-    use crate::wire::{call, op_table};
+    use crate::wire::testing::{run, INV};
     use cgref::ErrorCode;
     use serde_json::{json, Value};
-
-    fn run(op: &str, args: Value) -> Result<String, ErrorCode> {
-        let out = call(&op_table(), op, &args).expect("op registered");
-        out.map(|v| v.to_string()).map_err(|e| e.code)
-    }
 
     fn parse(s: &str) -> Value {
         serde_json::from_str(s).unwrap()
     }
-
-    const INV: Result<String, ErrorCode> = Err(ErrorCode::InvalidArgument);
 
     #[test]
     fn enums_and_dimensions_on_the_wire() {

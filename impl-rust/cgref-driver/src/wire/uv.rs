@@ -48,16 +48,8 @@ impl ToJson for TriangleResult {
 
 #[cfg(test)]
 mod tests {
-    use crate::wire::{call, op_table};
-    use cgref::ErrorCode;
-    use serde_json::{json, Value};
-
-    fn run(op: &str, args: Value) -> Result<String, ErrorCode> {
-        let out = call(&op_table(), op, &args).expect("op registered");
-        out.map(|v| v.to_string()).map_err(|e| e.code)
-    }
-
-    const INV: Result<String, ErrorCode> = Err(ErrorCode::InvalidArgument);
+    use crate::wire::testing::{run, INV};
+    use serde_json::json;
 
     #[test]
     fn sphere_variant_on_the_wire() {
