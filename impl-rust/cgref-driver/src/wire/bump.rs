@@ -3,7 +3,7 @@
 //! Every argument is decoded before the library runs, so a mistyped argument is always
 //! `invalid_argument`, ahead of any `out_of_range` or `degenerate` the op raises.
 
-use super::codec::{arg, as_number, enumeration, image, integer, number, object, vec3, ToJson};
+use super::codec::{arg, as_number, enum_arg, image, integer, number, object, vec3, ToJson};
 use super::OpTable;
 use cgref::bump::{
     self, BlinnNormal, Bump, Edge, ExactNormal, Form, Frame, FrameParams, ImageGradient, Pattern,
@@ -15,7 +15,7 @@ use serde_json::Value;
 pub fn register(table: &mut OpTable) {
     table.insert("bump.blinn_normal", |a| {
         let (pu, pv, bu, bv) = (vec3(a, "pu")?, vec3(a, "pv")?, number(a, "bu")?, number(a, "bv")?);
-        let form = Form::from_name(enumeration(a, "form", &Form::ALL.map(Form::as_str))?)?;
+        let form = enum_arg!(a, "form", Form)?;
         Ok(bump::blinn_normal(pu, pv, bu, bv, form)?.to_json())
     });
     table.insert("bump.exact_normal", |a| {
@@ -29,7 +29,7 @@ pub fn register(table: &mut OpTable) {
         Ok(frame_to_json(bump::frame(surface, x, y, &params)?))
     });
     table.insert("bump.pattern", |a| {
-        let name = Pattern::from_name(enumeration(a, "name", &Pattern::ALL.map(Pattern::as_str))?)?;
+        let name = enum_arg!(a, "name", Pattern)?;
         Ok(bump::pattern(name, number(a, "uu")?, number(a, "vv")?)?.to_json())
     });
     table.insert("bump.apply", |a| {
@@ -39,7 +39,7 @@ pub fn register(table: &mut OpTable) {
     table.insert("bump.image_gradient", |a| {
         let img = image(a, "image")?;
         let (u, v, scale) = (integer(a, "u")?, integer(a, "v")?, number(a, "scale")?);
-        let edge = Edge::from_name(enumeration(a, "edge", &Edge::ALL.map(Edge::as_str))?)?;
+        let edge = enum_arg!(a, "edge", Edge)?;
         Ok(bump::image_gradient(&img, u, v, scale, edge)?.to_json())
     });
 }
@@ -47,8 +47,7 @@ pub fn register(table: &mut OpTable) {
 /// `surface` and the `params` it reads (spec/bump.md#frame-params): `params` must be an
 /// object; a key the surface does not read is ignored whatever its value.
 fn frame_params(a: &Value) -> Result<(Surface, FrameParams)> {
-    let surface =
-        Surface::from_name(enumeration(a, "surface", &Surface::ALL.map(Surface::as_str))?)?;
+    let surface = enum_arg!(a, "surface", Surface)?;
     let p = arg(a, "params")?
         .as_object()
         .ok_or_else(|| CgError::invalid("params must be an object"))?;

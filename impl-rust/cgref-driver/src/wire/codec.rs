@@ -171,6 +171,16 @@ impl ToJson for f64 {
     }
 }
 
+/// An enum argument, decoded the one way every enum is: one of the library type's
+/// spellings (its `ALL` through `as_str`), else `invalid_argument`; a `Result` of the type.
+macro_rules! enum_arg {
+    ($args:expr, $name:expr, $t:ident) => {
+        $crate::wire::codec::enumeration($args, $name, &$t::ALL.map($t::as_str))
+            .and_then($t::from_name)
+    };
+}
+pub(crate) use enum_arg;
+
 /// `ToJson` for library enums: their spec spelling (`as_str`) as a JSON string.
 macro_rules! enum_to_json {
     ($($t:ty),*) => {$(

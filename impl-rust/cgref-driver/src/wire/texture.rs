@@ -4,7 +4,7 @@
 //! to right), so a mistyped argument is always `invalid_argument`, ahead of any
 //! `out_of_range` or `degenerate` the op itself raises.
 
-use super::codec::{enum_to_json, enumeration, image, integer, number, window, ToJson};
+use super::codec::{enum_arg, enum_to_json, image, integer, number, window, ToJson};
 use super::OpTable;
 use cgref::texture::{self, CheckColor, Mode, StripeColor};
 use cgref::Result;
@@ -34,8 +34,7 @@ pub fn register(table: &mut OpTable) {
 
 /// The `mode` argument: `"lecture"` or `"periodic"`.
 fn mode(a: &Value) -> Result<Mode> {
-    let names = Mode::ALL.map(Mode::as_str);
-    Mode::from_name(enumeration(a, "mode", &names)?)
+    enum_arg!(a, "mode", Mode)
 }
 
 enum_to_json!(StripeColor, CheckColor);

@@ -4,7 +4,7 @@
 //! to right), so a mistyped argument is always `invalid_argument`, ahead of any
 //! `out_of_range` or `degenerate` the op itself raises.
 
-use super::codec::{enumeration, integer, number, object, point, vec3, ToJson};
+use super::codec::{enum_arg, integer, number, object, point, vec3, ToJson};
 use super::OpTable;
 use cgref::uv::{self, PlaneBasisResult, SphereVariant, TriangleResult};
 use serde_json::Value;
@@ -24,8 +24,7 @@ pub fn register(table: &mut OpTable) {
     table.insert("uv.sphere", |a| {
         let (center, radius, p) = (vec3(a, "center")?, number(a, "radius")?, vec3(a, "point")?);
         let (w, h) = (integer(a, "width")?, integer(a, "height")?);
-        let names = SphereVariant::ALL.map(SphereVariant::as_str);
-        let variant = SphereVariant::from_name(enumeration(a, "variant", &names)?)?;
+        let variant = enum_arg!(a, "variant", SphereVariant)?;
         Ok(uv::sphere(center, radius, p, w, h, variant)?.to_json())
     });
 }
