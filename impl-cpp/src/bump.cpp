@@ -338,8 +338,8 @@ struct Gradient {
     double bu, bv;
 };
 
-// spec/bump.md#patterns, rings(g, s, t, rho): the gradient of a radial height.
-Gradient rings(double g, double s, double t, double rho) {
+// spec/bump.md#patterns, ring_gradient(g, s, t, rho): the gradient of a radial height.
+Gradient ring_gradient(double g, double s, double t, double rho) {
     if (rho == 0.0) return {0.0, 0.0};  // the centre (also rho underflowing to 0)
     return {(g * s) / rho, (g * t) / rho};
 }
@@ -397,7 +397,7 @@ Bump pattern(Pattern name, double uu, double vv) {
         double r2 = fin(uu * uu + vv * vv, "uu^2 + vv^2");
         double rho = std::sqrt(r2);
         Profile w = wave(rho + 8.0);  // a crest at the centre: smooth there
-        Gradient g = rings(w.g, uu, vv, rho);
+        Gradient g = ring_gradient(w.g, uu, vv, rho);
         return {w.h, g.bu, g.bv};
     }
     default: break;
@@ -410,7 +410,7 @@ Bump pattern(Pattern name, double uu, double vv) {
     case Pattern::Ripples: {
         double rho = std::sqrt(s * s + t * t);
         Profile w = wave(4.0 * rho + 8.0);
-        Gradient g = rings(w.g, s, t, rho);
+        Gradient g = ring_gradient(w.g, s, t, rho);
         return {w.h / 4.0, g.bu, g.bv};
     }
     case Pattern::Mesh: {

@@ -337,7 +337,7 @@ def ridge(s: float) -> tuple[float, float]:
     return 0.0, 0.0
 
 
-def _ring_gradient(g: float, s: float, t: float, rho: float) -> tuple[float, float]:
+def ring_gradient(g: float, s: float, t: float, rho: float) -> tuple[float, float]:
     if rho == 0.0:                            # the centre of the rings: no direction
         return 0.0, 0.0
     return (g * s) / rho, (g * t) / rho
@@ -374,7 +374,7 @@ def pattern(name: str, uu: float, vv: float) -> Bump:
         r2 = fin1(uu * uu + vv * vv, "uu^2 + vv^2")
         rho = math.sqrt(r2)
         w, g = wave(rho + 8.0)             # a crest at the centre: smooth there
-        return Bump(w, *_ring_gradient(g, uu, vv, rho))
+        return Bump(w, *ring_gradient(g, uu, vv, rho))
     mu, odd_u = cell(uu)
     mv, odd_v = cell(vv)
     s = mu - 16.0
@@ -386,7 +386,7 @@ def pattern(name: str, uu: float, vv: float) -> Bump:
     if name == "ripples":
         rho = math.sqrt(s * s + t * t)
         w, g = wave(4.0 * rho + 8.0)
-        return Bump(w / 4.0, *_ring_gradient(g, s, t, rho))
+        return Bump(w / 4.0, *ring_gradient(g, s, t, rho))
     if name == "mesh":
         hs, gs = ridge(s)
         ht, gt = ridge(t)

@@ -591,8 +591,8 @@ pub fn cup(s: f64, t: f64) -> Bump {
     FLAT
 }
 
-/// The gradient `(g·s/ρ, g·t/ρ)` of a radial height, `(0, 0)` at the centre (the spec's
-/// `rings`, spec/bump.md#patterns).
+/// The gradient `(g·s/ρ, g·t/ρ)` of a radial height, `(0, 0)` at the centre
+/// (spec/bump.md#patterns).
 pub fn ring_gradient(g: f64, s: f64, t: f64, rho: f64) -> (f64, f64) {
     if rho == 0.0 {
         return (0.0, 0.0); // also rho underflowing to 0: no direction
