@@ -22,7 +22,6 @@ from .catalogue import catalogue
 from .impls import available_references, parse_impl
 from .report import RunReport, write_json, write_junit, write_text
 from .run import Implementation, Settings, hello_only, run_implementation
-from .validate import validate_files
 
 
 def _impls(specs: list[str]) -> list[Implementation]:
@@ -43,7 +42,7 @@ def cmd_run(a: argparse.Namespace) -> int:
         return 2
     impls = _impls(a.impl)
     settings = Settings(level=a.level, timeout=a.timeout, start_timeout=max(a.timeout, a.start_timeout),
-                        window=a.window)
+                        window=a.window, max_failed_sessions=a.max_failed_sessions)
     rep = RunReport([], a.level, vector_set_hash(files), [display_path(f) for f in files])
     err = Console(stderr=True)
     show_progress = err.is_terminal and not a.quiet
@@ -97,6 +96,8 @@ def cmd_list(a: argparse.Namespace) -> int:
 
 
 def cmd_validate(a: argparse.Namespace) -> int:
+    from .validate import validate_files   # jsonschema: imported only for this command
+
     files = case_files(a.cases)
     problems, n = validate_files(files)
     for p in problems:
@@ -153,7 +154,12 @@ def cmd_fuzz(a: argparse.Namespace) -> int:
     return 1 if found else 0
 
 
-def build_parser() -> argparse.ArgumentParser:
+CORE_COMMANDS = ("run", "list", "validate", "fuzz")
+
+
+def build_parser(argv: Optional[list[str]] = None) -> argparse.ArgumentParser:
+    """The parser; the grading commands are left out (and not imported, which saves start-up
+    time) when argv names a core command."""
     p = argparse.ArgumentParser(prog="cgspec", description="cgspec conformance runner")
     p.add_argument("--version", action="version", version=f"cgspec {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
@@ -175,7 +181,11 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--output", metavar="FILE", help="write the report here (text summary still on stdout)")
     r.add_argument("--max-failures", type=int, default=25, help="non-passing cases shown per implementation in text")
     r.add_argument("--start-timeout", type=float, default=10.0, help="seconds to wait for hello (default 10)")
-    r.add_argument("--window", type=int, default=64, help="calls in flight (default 64)")
+    r.add_argument("--window", type=int, default=256, help="calls in flight (default 256)")
+    r.add_argument("--max-failed-sessions", type=int, default=Settings.max_failed_sessions, metavar="N",
+                   help="give up on an implementation after N sessions in a row end in a crash, timeout or "
+                        "protocol error, each after fewer than 16 answers; the rest is reported not-run "
+                        f"(default {Settings.max_failed_sessions}; 0: never)")
     r.add_argument("--quiet", action="store_true", help="no progress bar; with --output, no text summary")
     r.set_defaults(func=cmd_run)
 
@@ -199,13 +209,15 @@ def build_parser() -> argparse.ArgumentParser:
     fz.set_defaults(func=cmd_fuzz)
 
     # grading: grade, rubric, scaffold, report, autograder (spec/grading.md)
-    from .grade.commands import add_commands as add_grade_commands
-    add_grade_commands(sub)
+    if not (argv and argv[0] in CORE_COMMANDS):
+        from .grade.commands import add_commands as add_grade_commands
+        add_grade_commands(sub)
     return p
 
 
 def main(argv: Optional[list[str]] = None) -> int:
-    a = build_parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else argv
+    a = build_parser(argv).parse_args(argv)
     try:
         return a.func(a)
     except (FileNotFoundError, ValueError) as e:

@@ -10,8 +10,11 @@ import time
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from .run import Implementation, Settings
-from .session import Diagnostics, Process, await_reply, greet
+import orjson
+
+from .cases import dumps
+from .impls import Implementation
+from .session import Diagnostics, Process, Settings, await_reply, start, stop
 
 
 @dataclass
@@ -48,14 +51,9 @@ class Client:
         if self.proc is not None:
             return None
         self.starts += 1
-        try:
-            self.proc = Process(self.impl.command, self.impl.cwd, self.impl.env, self.impl.preexec_fn)
-        except OSError as e:
-            return Answer("crash", note=f"could not start: {e}")
         diag = Diagnostics()
-        hello, failure = greet(self.proc, self.s.start_timeout, diag)
+        self.proc, hello, failure = start(self.impl, self.s, self.s.start_timeout, diag)
         if failure is not None:
-            self.close()
             return Answer(failure[0], note=failure[1], diagnostics=diag.render())
         self.hello = hello
         self.ops = {o for o in hello["ops"] if isinstance(o, str)}
@@ -64,28 +62,45 @@ class Client:
     def supports(self, op: str) -> bool:
         return self._ensure() is None and op in self.ops
 
-    def call(self, op: str, args: dict[str, Any]) -> Answer:
-        failed = self._ensure()
-        if failed is not None:
-            return failed
-        if op not in self.ops:
-            return Answer("unsupported", note="op not listed in hello")
-        cid = self.next_id
-        self.next_id += 1
-        self.calls += 1
-        self.proc.send({"type": "call", "id": cid, "op": op, "args": args})
-        diag = Diagnostics()
-        reply, failure = await_reply(self.proc, cid, time.monotonic() + self.s.timeout, diag)
-        if failure is not None:
-            self.close()
-            return Answer(failure[0], note=failure[1], diagnostics=diag.render())
-        kind = reply["type"]
-        if kind == "result":
-            return Answer("result", value=reply["value"], diagnostics=diag.render())
-        if kind == "error":
-            return Answer("error", code=reply["code"], detail=reply.get("detail"),
-                          note=reply.get("message", ""), diagnostics=diag.render())
-        return Answer("unsupported", diagnostics=diag.render())
+    def call(self, op: str, args: Any) -> Answer:
+        """One call; `args` is the args object, or its JSON text as bytes (sent as written)."""
+        return self.call_many(op, [args])[0]
+
+    def call_many(self, op: str, args_list: list[Any]) -> list[Answer]:
+        """Calls of one op, pipelined: all sent in one write, answered in order. After a failure
+        the process is restarted for the calls after the failing one."""
+        answers: list[Answer] = []
+        while len(answers) < len(args_list):
+            failed = self._ensure()
+            if failed is not None:
+                return answers + [failed] * (len(args_list) - len(answers))
+            if op not in self.ops:
+                return answers + [Answer("unsupported", note="op not listed in hello")] * (len(args_list) - len(answers))
+            answers.extend(self._pipeline(op, args_list[len(answers):]))
+        return answers
+
+    def _pipeline(self, op: str, args_list: list[Any]) -> list[Answer]:
+        """As many answers as the process gives before a failure (which ends the list and the process)."""
+        op_json = orjson.dumps(op)
+        first = self.next_id
+        lines = []
+        for k, args in enumerate(args_list):
+            raw = args if isinstance(args, bytes) else dumps(args)
+            lines.append(b'{"type":"call","id":%d,"op":%s,"args":%s}\n' % (first + k, op_json, raw))
+        self.next_id += len(args_list)
+        self.calls += len(args_list)
+        self.proc.send_lines(lines)
+        out: list[Answer] = []
+        for k in range(len(args_list)):
+            diag = Diagnostics()
+            reply, failure = await_reply(self.proc, first + k, time.monotonic() + self.s.timeout, diag)
+            if failure is not None:
+                self.proc.kill()
+                self.proc = None
+                out.append(Answer(failure[0], note=failure[1], diagnostics=diag.render()))
+                return out
+            out.append(_answer(reply, diag))
+        return out
 
     def value(self, op: str, args: dict[str, Any]) -> Any:
         """The result value, or None for an error reply; any other answer is an AssertionError
@@ -96,10 +111,7 @@ class Client:
 
     def close(self) -> None:
         if self.proc is not None:
-            self.proc.send({"type": "bye"})
-            self.proc.close_stdin()
-            self.proc.wait_exit(0.5)
-            self.proc.kill()
+            stop(self.proc, 0.5)
             self.proc = None
 
     def __enter__(self) -> "Client":
@@ -107,3 +119,14 @@ class Client:
 
     def __exit__(self, *exc: Any) -> None:
         self.close()
+
+
+def _answer(reply: dict[str, Any], diag: Diagnostics) -> Answer:
+    diagnostics = diag.render() if diag.lines or diag.dropped else []
+    kind = reply["type"]
+    if kind == "result":
+        return Answer("result", value=reply["value"], diagnostics=diagnostics)
+    if kind == "error":
+        return Answer("error", code=reply["code"], detail=reply.get("detail"),
+                      note=reply.get("message", ""), diagnostics=diagnostics)
+    return Answer("unsupported", diagnostics=diagnostics)

@@ -3,10 +3,23 @@
 from __future__ import annotations
 
 import sys
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any, Callable, Optional
 
 from .paths import ROOT
-from .run import Implementation
+
+
+@dataclass
+class Implementation:
+    """A program that speaks protocol v1: how to start it."""
+
+    label: str
+    command: Any                        # a shell string or an argv list
+    cwd: Optional[str] = None
+    env: Optional[dict[str, str]] = None
+    preexec_fn: Optional[Callable[[], None]] = None
+
 
 BUILT = {
     "cpp": ROOT / "build" / "cpp" / "cgref-driver",

@@ -20,7 +20,8 @@ from .compare import Diff
 from .run import OUTCOMES, CaseResult, ImplRun
 
 STYLE = {"pass": "green", "acceptable": "cyan", "fail": "red", "error-mismatch": "red",
-         "unsupported": "yellow", "crash": "magenta", "timeout": "magenta", "protocol-error": "magenta"}
+         "unsupported": "yellow", "crash": "magenta", "timeout": "magenta", "protocol-error": "magenta",
+         "not-run": "magenta"}
 
 
 @dataclass
@@ -55,7 +56,7 @@ class RunReport:
             "implementations": [
                 {"label": run.impl.label,
                  "command": run.impl.command if isinstance(run.impl.command, str) else " ".join(run.impl.command),
-                 "hello": run.hello, "starts": run.starts,
+                 "hello": run.hello, "starts": run.starts, "gave_up": run.gave_up or None,
                  "counts": dict(Counter(r.outcome for r in run.results))}
                 for run in self.runs],
         }
@@ -126,7 +127,8 @@ def write_junit(rep: RunReport, out: TextIO) -> None:
         counts = Counter(r.outcome for r in run.results)
         suite = ET.SubElement(root, "testsuite", name=run.impl.label, tests=str(len(run.results)),
                               failures=str(counts["fail"] + counts["error-mismatch"]),
-                              errors=str(counts["crash"] + counts["timeout"] + counts["protocol-error"]),
+                              errors=str(counts["crash"] + counts["timeout"] + counts["protocol-error"]
+                                         + counts["not-run"]),
                               skipped=str(counts["unsupported"]),
                               time=f"{sum(r.seconds for r in run.results):.3f}")
         for r in run.results:
@@ -134,7 +136,7 @@ def write_junit(rep: RunReport, out: TextIO) -> None:
             if r.outcome in ("fail", "error-mismatch"):
                 el = ET.SubElement(tc, "failure", message=short_reason(r), type=r.outcome)
                 el.text = failure_text(r)
-            elif r.outcome in ("crash", "timeout", "protocol-error"):
+            elif r.outcome in ("crash", "timeout", "protocol-error", "not-run"):
                 el = ET.SubElement(tc, "error", message=short_reason(r), type=r.outcome)
                 el.text = failure_text(r)
             elif r.outcome == "unsupported":
@@ -206,12 +208,15 @@ def write_text(rep: RunReport, out: TextIO, max_failures: int = 25, color: Optio
     table.add_row("all", *totals)
     console.print(table)
     for run in rep.runs:
-        bad = [r for r in run.results if r.outcome not in ("pass", "acceptable", "unsupported")]
+        bad = [r for r in run.results if r.outcome not in ("pass", "acceptable", "unsupported", "not-run")]
         for r in bad[:max_failures]:
             print_failure(console, r)
         if len(bad) > max_failures:
             console.print(f"[{run.impl.label}] … {len(bad) - max_failures} more non-passing cases "
                           "(use --max-failures or --format json to see all)")
+    for run in rep.runs:
+        if run.gave_up:
+            console.print(Text(f"[{run.impl.label}] the runner {run.gave_up}", style="bold magenta"))
     console.print(Text("all passed" if rep.ok else "NOT all passed", style="bold green" if rep.ok else "bold red"))
 
 

@@ -11,22 +11,42 @@ from __future__ import annotations
 import json
 import os
 import queue
+import re
 import signal
 import subprocess
 import threading
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from typing import Any, Callable, Optional, Sequence, Union
+from typing import TYPE_CHECKING, Any, Callable, Optional, Sequence, Union
+
+import orjson
+
+if TYPE_CHECKING:
+    from .impls import Implementation
 
 MAX_MESSAGE = 4 * 1024 * 1024   # a protocol line longer than this is cut and cannot parse
 MAX_DIAG_LINE = 8 * 1024        # diagnostic output kept per line
 MAX_DIAG_CASE = 64 * 1024       # diagnostic output kept per case
-STDOUT_QUEUE = 16               # lines in flight from the reader; it blocks (and so does the child) beyond
+STDOUT_QUEUE = 16               # chunks of lines in flight from the reader; it blocks (and so does the child) beyond
 STDERR_KEEP = 256               # newest stderr lines kept between two replies
 
 PROTOCOL_TYPES = ("hello", "result", "error", "unsupported")
 ERROR_CODES = ("invalid_argument", "out_of_range", "degenerate", "malformed")
+
+
+@dataclass
+class Settings:
+    """How the runner and the client drive an implementation."""
+
+    level: str = "strict"
+    timeout: float = 5.0                # per call, from when the call is the oldest unanswered
+    start_timeout: float = 10.0         # for the hello reply
+    window: int = 256                   # calls in flight
+    max_start_failures: int = 3
+    max_failed_sessions: int = 10       # give up after this many failed sessions in a row (0: never)
+    run_timeout: Optional[float] = None     # whole run, seconds; the rest is reported timeout
+    output_limit: Optional[int] = None      # bytes of stdout+stderr per process before it is cut off
 
 
 @dataclass
@@ -69,11 +89,13 @@ class Event:
 
 
 def _read_lines(stream, sink: Callable[[bytes, bool], None], max_len: int,
-                count: Optional[Callable[[int], bool]] = None) -> None:
+                count: Optional[Callable[[int], bool]] = None,
+                end_chunk: Optional[Callable[[], None]] = None) -> None:
     """Split a byte stream into lines, keeping at most max_len bytes of each.
 
     `count`, if given, is told the size of every chunk read; when it returns False the
-    stream is read no further (the output cap, see Process)."""
+    stream is read no further (the output cap, see Process). `end_chunk`, if given, is
+    called after the lines completed by each chunk went to the sink."""
     buf = bytearray()
     cut = False
     fd = stream.fileno()
@@ -100,6 +122,8 @@ def _read_lines(stream, sink: Callable[[bytes, bool], None], max_len: int,
                 buf.clear()
                 cut = False
                 start = nl + 1
+            if end_chunk is not None:
+                end_chunk()
     except (OSError, ValueError):
         pass
     if buf:
@@ -118,12 +142,35 @@ class Reply:
 
 
 def parse_protocol(line: str) -> Optional[dict[str, Any]]:
-    """The message if the line is a protocol message, else None (it is diagnostic output)."""
+    """The message if the line is a protocol message, else None (it is diagnostic output).
+
+    orjson reads the common case. Lines it refuses (bare NaN tokens, 1e400, lone surrogates)
+    or would read differently (integers past 64 bits, which it makes floats: an integer
+    token of 19 digits or more) are read by the json module, so every message is what the json module
+    reads. Those are marked with SLOW: their values may hold floats that orjson writes as
+    null, so they never take the byte-match shortcut (run.byte_match)."""
+    if _LONG_DIGITS.search(line):
+        return _parse_slow(line)
+    try:
+        msg = orjson.loads(line)
+    except orjson.JSONDecodeError:
+        return _parse_slow(line)
+    if isinstance(msg, dict) and msg.get("type") in PROTOCOL_TYPES:
+        return msg
+    return None
+
+
+_LONG_DIGITS = re.compile(r"(?<![0-9.])[0-9]{19}(?![0-9.eE])")   # an integer token of 19+ digits
+SLOW = "\0json"    # set on a message the json module read; never a key of a JSON message
+
+
+def _parse_slow(line: str) -> Optional[dict[str, Any]]:
     try:
         msg = json.loads(line)
     except (ValueError, RecursionError):
         return None
     if isinstance(msg, dict) and msg.get("type") in PROTOCOL_TYPES:
+        msg[SLOW] = True
         return msg
     return None
 
@@ -161,8 +208,10 @@ class Process:
         self.proc = subprocess.Popen(
             command, shell=shell, cwd=cwd, env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
             stderr=subprocess.PIPE, start_new_session=True, bufsize=0, preexec_fn=preexec_fn)
-        # (kind, text, cut, when read): the read time orders stdout against stderr
-        self.events: "queue.Queue[tuple[str, str, bool, float]]" = queue.Queue(maxsize=STDOUT_QUEUE)
+        # lists of (kind, text, cut, when read), one list per chunk read: the read time orders
+        # stdout against stderr; `_ready` holds the rest of the list being consumed
+        self.events: "queue.Queue[list[tuple[str, str, bool, float]]]" = queue.Queue(maxsize=STDOUT_QUEUE)
+        self._ready: deque[tuple[str, str, bool, float]] = deque()
         self.stderr: deque[tuple[str, bool, float]] = deque(maxlen=STDERR_KEEP)
         self.stderr_lock = threading.Lock()
         self.stderr_dropped = 0
@@ -178,10 +227,19 @@ class Process:
 
     # --- threads -----------------------------------------------------------------
     def _pump_stdout(self) -> None:
+        batch: list[tuple[str, str, bool, float]] = []
+
         def sink(raw: bytes, cut: bool) -> None:
-            self._put((Event.LINE, raw.decode("utf-8", errors="replace"), cut, time.monotonic()))
-        _read_lines(self.proc.stdout, sink, MAX_MESSAGE, self._count if self.output_limit else None)
-        self._put((Event.EOF, "", False, time.monotonic()))
+            batch.append((Event.LINE, raw.decode("utf-8", errors="replace"), cut, 0.0))
+
+        def end_chunk() -> None:
+            if batch:
+                when = time.monotonic()
+                self._put([(k, t, c, when) for k, t, c, _ in batch])
+                batch.clear()
+        _read_lines(self.proc.stdout, sink, MAX_MESSAGE, self._count if self.output_limit else None, end_chunk)
+        end_chunk()
+        self._put([(Event.EOF, "", False, time.monotonic())])
 
     def _count(self, n: int) -> bool:
         """Add n bytes of output; past the cap, kill the group and stop reading."""
@@ -196,7 +254,7 @@ class Process:
                     pass
         return not over
 
-    def _put(self, ev: tuple[str, str, bool, float]) -> None:
+    def _put(self, ev: list[tuple[str, str, bool, float]]) -> None:
         while self._alive:
             try:
                 self.events.put(ev, timeout=0.1)
@@ -232,17 +290,26 @@ class Process:
     def send(self, msg: dict[str, Any]) -> None:
         self._outbox.put((json.dumps(msg, allow_nan=False, separators=(",", ":")) + "\n").encode())
 
+    def send_lines(self, lines: list[bytes]) -> None:
+        """Protocol lines already encoded (each ends in a newline), written in one go."""
+        if lines:
+            self._outbox.put(b"".join(lines))
+
     def close_stdin(self) -> None:
         self._outbox.put(None)
 
     def next_event(self, timeout: float) -> Optional[tuple[str, str, bool, float]]:
-        try:
-            return self.events.get(timeout=max(timeout, 0.0))
-        except queue.Empty:
-            return None
+        if not self._ready:
+            try:
+                self._ready.extend(self.events.get(timeout=max(timeout, 0.0)))
+            except queue.Empty:
+                return None
+        return self._ready.popleft()
 
     def drain_stderr(self, diag: Diagnostics, until: float = float("inf")) -> None:
         """Move the stderr lines read before `until` (a monotonic time) into diag."""
+        if not self.stderr and not self.stderr_dropped:
+            return      # the common case, without the lock (a stale read only defers lines to the next case)
         with self.stderr_lock:
             lines = [e for e in self.stderr if e[2] <= until]
             later = [e for e in self.stderr if e[2] > until]
@@ -301,6 +368,34 @@ class Process:
 
 
 Failure = tuple[str, str]   # (outcome, reason): "crash" | "timeout" | "protocol-error"
+
+
+def start(impl: "Implementation", settings: Settings, timeout: float,
+          diag: Diagnostics) -> tuple[Optional[Process], Optional[dict[str, Any]], Optional[Failure]]:
+    """Start an implementation (with the settings' output cap) and greet it within `timeout`:
+    (process, hello, None), or (None, None, failure) with the process gone and its output in diag."""
+    try:
+        proc = Process(impl.command, impl.cwd, impl.env, impl.preexec_fn, output_limit=settings.output_limit)
+    except (OSError, subprocess.SubprocessError) as e:
+        return None, None, ("crash", f"could not start: {e}")
+    hello, failure = greet(proc, timeout, diag)
+    if failure is not None:
+        proc.kill()
+        proc.drain_stderr(diag)
+        return None, None, failure
+    return proc, hello, None
+
+
+def stop(proc: Process, timeout: float, diag: Optional[Diagnostics] = None) -> None:
+    """End a session politely: bye, close stdin, wait up to `timeout` for the exit, keep the
+    stderr that came after the last reply in diag, then kill the group whatever it did."""
+    proc.send({"type": "bye"})
+    proc.close_stdin()
+    if proc.wait_exit(timeout) is not None:
+        proc.join_stderr(1.0)
+    if diag is not None:
+        proc.drain_stderr(diag)
+    proc.kill()
 
 
 def greet(proc: Process, timeout: float, diag: Diagnostics) -> tuple[Optional[dict[str, Any]], Optional[Failure]]:

@@ -1,9 +1,10 @@
 """Independent oracles: exact rational (fractions.Fraction) or mpmath computations that share
 no code with any reference implementation. Vector generators take expected values from here.
 
-Each area module may define `spec_call(op, args) -> ("result", value) | ("error", code)`:
-what a conforming implementation replies, computed independently. `spec_call` below
-dispatches to it, so `cgspec fuzz` can give a shrunk regression its expected value.
+Every area module defines `SPEC_OPS` (the ops it covers) and the one entry point
+`spec_call(op, args) -> ("result", value) | ("error", code)`: what a conforming
+implementation replies, computed independently. `spec_call` below dispatches to it, so
+`cgspec fuzz` gives a shrunk regression its expected value for every op.
 """
 
 from __future__ import annotations
@@ -28,12 +29,7 @@ def spec_call(op: str, args: Any) -> Optional[tuple[str, Any]]:
     name = AREA_MODULES.get(op.split(".", 1)[0])
     if name is None:
         return None
-    try:
-        module = importlib.import_module(f"{__name__}.{name}")
-    except ImportError:
+    module = importlib.import_module(f"{__name__}.{name}")
+    if op not in module.SPEC_OPS:
         return None
-    fn = getattr(module, "spec_call", None)
-    ops = getattr(module, "SPEC_OPS", None)
-    if fn is None or (ops is not None and op not in ops):
-        return None
-    return fn(op, args)
+    return module.spec_call(op, args)

@@ -876,6 +876,19 @@ def _str(args, name):
     return v
 
 
+SPEC_OPS = ("bump.blinn_normal", "bump.exact_normal", "bump.frame", "bump.pattern", "bump.apply",
+            "bump.image_gradient")
+
+
+def spec_call(op: str, args: Any) -> tuple[str, Any]:
+    """The entry point of every area's oracle (cgspec.oracle.spec_call): ("result", value) or
+    ("error", code), what a conforming implementation replies."""
+    try:
+        return "result", call(op, args)
+    except SpecError as e:
+        return "error", e.code
+
+
 def call(op: str, args: dict) -> Any:
     """The expected reply of one case: a JSON-ready value, or SpecError(code)."""
     if op == "bump.blinn_normal":

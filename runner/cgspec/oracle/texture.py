@@ -677,14 +677,24 @@ EVALUATORS: dict[str, Callable[[dict[str, Any]], Any]] = {
 }
 
 
+SPEC_OPS = EVALUATORS
+
+
+def spec_call(op: str, args: Any) -> tuple[str, Any]:
+    """The entry point of every area's oracle (cgspec.oracle.spec_call): ("result", value) or
+    ("error", code), what a conforming implementation replies."""
+    try:
+        return "result", EVALUATORS[op](args)
+    except SpecError as e:
+        return "error", e.code
+
+
 def evaluate(op: str, args: dict[str, Any]) -> Any:
     """The spec's answer for one call: a JSON-ready value, or raises SpecError."""
     return EVALUATORS[op](args)
 
 
 def outcome(op: str, args: dict[str, Any]) -> tuple[str, Any]:
-    """("value", v) or ("error", code)."""
-    try:
-        return "value", evaluate(op, args)
-    except SpecError as e:
-        return "error", e.code
+    """spec_call with the tag "value" for a result (kept for the generators and tests that use it)."""
+    kind, v = spec_call(op, args)
+    return ("value" if kind == "result" else kind), v

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from pathlib import Path
 from typing import Any
 
@@ -19,6 +20,18 @@ def enc(value: Any) -> Any:
     if isinstance(value, dict):
         return {k: enc(v) for k, v in value.items()}
     return value
+
+
+_TOKEN = "\0token:"
+_TOKEN_JSON = re.compile(r'"\\u0000token:([-+.0-9eE]+)"')
+
+
+def token(text: str) -> str:
+    """A JSON number token written into the file exactly as `text` (`-0`, `5`, `4.0`, `4e0`):
+    for vectors about number tokens (spec/numerics.md#numbers-in-json), which a Python value
+    cannot express (json.dumps writes the int -0 as 0). The runner sends args as written."""
+    json.loads(text)    # a valid JSON number
+    return _TOKEN + text
 
 
 def hand(id: str, description: str, flags: list[str] | tuple[str, ...], args: dict[str, Any], *,
@@ -61,6 +74,6 @@ def write_case_file(relpath: str, op: str, spec: str, notes: dict[str, str],
     doc = {"op": op, "spec": spec, "notes": dict(sorted(notes.items())), "cases": enc(cases)}
     path = CASES / relpath
     path.parent.mkdir(parents=True, exist_ok=True)
-    text = json.dumps(doc, indent=1, ensure_ascii=False, allow_nan=False)
+    text = _TOKEN_JSON.sub(lambda m: m.group(1), json.dumps(doc, indent=1, ensure_ascii=False, allow_nan=False))
     path.write_text(text + "\n", encoding="utf-8")
     return path

@@ -4,7 +4,8 @@ Each call's args say what to do: `{"reply": V}` answers V; `{"behave": "crash"}`
 mid-session; "hang", "garbage", "flood", "out_of_order", "skip", "huge_line", "stderr",
 "error", "bad_code", "unsupported", "not_json_reply" misbehave as named. Command-line
 flags misbehave at start: --ops A,B (hello lists only these), --no-hello, --bad-hello,
---print-before-hello, --no-read (never reads a call).
+--print-before-hello, --no-read (never reads a call), --hang-at N (hangs at the Nth call of
+every session).
 """
 
 import json
@@ -24,6 +25,8 @@ def send(msg):
 
 
 def main():
+    hang_at = int(args[args.index("--hang-at") + 1]) if "--hang-at" in args else 0
+    calls = 0
     for line in sys.stdin:
         msg = json.loads(line)
         if msg["type"] == "hello":
@@ -42,6 +45,9 @@ def main():
         if msg["type"] == "bye":
             return
         cid, a = msg["id"], msg["args"]
+        calls += 1
+        if calls == hang_at:
+            time.sleep(3600)
         behave = a.get("behave")
         if behave == "crash":
             sys.stdout.flush()
