@@ -23,12 +23,12 @@ from typing import Any, Callable, Iterable, Optional
 
 import orjson
 
+from .compare import has_nonfinite
 from .paths import CASES, ROOT
 
 CACHE_DIR = ROOT / "build" / "cache" / "vectors"
 CACHE_FORMAT = 1
 CACHE_MIN_BYTES = 256 * 1024    # smaller vector sets parse in milliseconds: not worth a cache file
-NONFINITE_STRINGS = ("NaN", "Infinity", "-Infinity")
 
 
 class Case:
@@ -94,22 +94,12 @@ def dumps(v: Any) -> bytes:
 def canonical_json(v: Any) -> Optional[bytes]:
     """Bytes such that equal bytes mean equal values at every comparison level, or None when
     no such shortcut is sound for v (a non-finite string fails every number comparison)."""
-    if _has_nonfinite_string(v):
+    if has_nonfinite(v):
         return None
     try:
         return orjson.dumps(v, option=orjson.OPT_SORT_KEYS)
     except TypeError:
         return None
-
-
-def _has_nonfinite_string(v: Any) -> bool:
-    if isinstance(v, str):
-        return v in NONFINITE_STRINGS
-    if isinstance(v, list):
-        return any(_has_nonfinite_string(x) for x in v)
-    if isinstance(v, dict):
-        return any(_has_nonfinite_string(x) for x in v.values())
-    return False
 
 
 def case_files(paths: Iterable[Path | str] = ()) -> list[Path]:

@@ -123,35 +123,65 @@ def cmd_fuzz(a: argparse.Namespace) -> int:
     settings = Settings(level=a.level, timeout=a.timeout, start_timeout=max(a.timeout, 10.0))
     clients = [Client(i, settings) for i in impls]
     console = Console()
+    budget = f" · {a.seconds:g} s budget" if a.seconds else ""
     console.print(f"cgspec fuzz · profile {a.profile} · {examples} examples per op (+{max(examples // 4, 20)} "
-                  f"non-finite) · seed {a.seed} · level {a.level} · {', '.join(i.label for i in impls)}")
+                  f"non-finite) per round · seed {a.seed}{budget} · level {a.level} · "
+                  f"{', '.join(i.label for i in impls)}")
+    runs = [(op, nonfinite) for op in ops for nonfinite in (False, True)]
+    share = a.seconds / len(runs) if a.seconds else 0.0
+    results = []
+    started = time.monotonic()
+    with Progress(TextColumn("{task.description}"), TextColumn("{task.completed:>9,.0f} examples"),
+                  TextColumn("{task.fields[rate]:>7,.0f}/s"), TextColumn("{task.fields[problems]} problems"),
+                  TimeElapsedColumn(), console=console, transient=True,
+                  disable=not console.is_terminal) as progress:
+        task = progress.add_task("fuzz", total=None, rate=0.0, problems=0)
+
+        def advance(n: int) -> None:
+            progress.update(task, advance=n, rate=progress.tasks[0].completed / max(time.monotonic() - started, 1e-9))
+        try:
+            for op, nonfinite in runs:
+                progress.update(task, description=f"{op} {'non-finite' if nonfinite else 'finite'}")
+                n = max(examples // 4, 20) if nonfinite else examples
+                f = fuzz_op(op, clients, n, a.seed, a.level, nonfinite, progress=advance)
+                seed = a.seed + 1
+                while share and f.problem is None and f.seconds < share:   # more rounds, later seeds
+                    f.add(fuzz_op(op, clients, n, seed, a.level, nonfinite, progress=advance))
+                    seed += 1
+                if f.problem:
+                    f.written = write_regression(f, f.seeds[-1]) if a.write else "not written (--no-write)"
+                    progress.update(task, problems=sum(r.problem is not None for r in results) + 1)
+                results.append(f)
+        finally:
+            for c in clients:
+                c.close()
+    print_fuzz_report(console, results, time.monotonic() - started, len(impls))
+    return 1 if any(f.problem for f in results) else 0
+
+
+def print_fuzz_report(console: Console, results, wall: float, n_impls: int) -> None:
+    """The summary table, then each problem in full (its input and every answer, unwrapped)."""
     table = Table(title="differential fuzzing")
     for col in ("op", "inputs", "examples", "compared", "results", "examples/s", "verdict"):
-        table.add_column(col)
-    found = 0
-    total_examples, total_seconds = 0, 0.0
-    try:
-        for op in ops:
-            for nonfinite in (False, True):
-                n = max(examples // 4, 20) if nonfinite else examples
-                f = fuzz_op(op, clients, n, a.seed, a.level, nonfinite)
-                total_examples += f.examples
-                total_seconds += f.seconds
-                verdict = "[green]agree[/]"
-                if f.problem:
-                    found += 1
-                    where = write_regression(f, a.seed) if a.write else "not written (--no-write)"
-                    verdict = f"[red]{f.problem}[/]\n  args {json.dumps(f.args)[:300]}\n  → {where}"
-                table.add_row(op, "non-finite" if nonfinite else "finite", str(f.examples), str(f.compared),
-                              str(f.results), f"{f.rate:.0f}", verdict)
-    finally:
-        for c in clients:
-            c.close()
+        table.add_column(col, no_wrap=col != "verdict")
+    for f in results:
+        verdict = f"[red]problem {sum(1 for g in results[:results.index(f) + 1] if g.problem)}[/]" if f.problem \
+            else "[green]agree[/]"
+        table.add_row(f.op, "non-finite" if f.nonfinite else "finite", str(f.examples), str(f.compared),
+                      str(f.results), f"{f.rate:.0f}", verdict)
     console.print(table)
-    rate = total_examples / total_seconds if total_seconds else 0.0
-    console.print(f"{total_examples} differential examples in {total_seconds:.1f} s: "
-                  f"{rate:.0f} examples/s across {len(impls)} implementations; {found} problems")
-    return 1 if found else 0
+    problems = [f for f in results if f.problem]
+    for k, f in enumerate(problems, 1):
+        console.rule(f"problem {k}: {f.op} ({'non-finite' if f.nonfinite else 'finite'} inputs, seed {f.seeds[-1]})")
+        console.print(f.problem, markup=False, soft_wrap=True)
+        console.print("args:", markup=False)
+        console.print(json.dumps(f.args, indent=1), markup=False, soft_wrap=True)
+        for label, answer in f.answers.items():
+            console.print(f"{label} answers: {answer}", markup=False, soft_wrap=True)
+        console.print(f"→ {f.written}", markup=False, soft_wrap=True)
+    total = sum(f.examples for f in results)
+    console.print(f"{total} differential examples in {wall:.1f} s: {total / wall if wall else 0:.0f} examples/s "
+                  f"across {n_impls} implementations; {len(problems)} problems")
 
 
 CORE_COMMANDS = ("run", "list", "validate", "fuzz")
@@ -204,6 +234,9 @@ def build_parser(argv: Optional[list[str]] = None) -> argparse.ArgumentParser:
     fz.add_argument("--seed", type=int, default=0, help="hypothesis seed (default 0)")
     fz.add_argument("--level", choices=("strict", "tolerant"), default="strict")
     fz.add_argument("--profile", choices=("ci", "long"), default="ci")
+    fz.add_argument("--seconds", type=float, default=0.0, metavar="N",
+                    help="a time budget: each op gets its share of N seconds, in rounds of the profile's "
+                         "examples with seeds SEED, SEED+1, ... (default: one round)")
     fz.add_argument("--no-write", dest="write", action="store_false",
                     help="do not write shrunk failures as regression vectors")
     fz.set_defaults(func=cmd_fuzz)

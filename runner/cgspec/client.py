@@ -1,7 +1,7 @@
-"""A persistent, synchronous protocol client: one call at a time, restarted after a failure.
+"""A persistent protocol client, restarted after a failure: one call, or a batch pipelined.
 
-The runner pipelines whole vector files; fuzzing and properties ask one question at a
-time and need the answer before choosing the next, so they use this instead.
+The runner pipelines whole vector files; fuzzing and properties ask a question (or a batch
+of them) and need the answers before choosing the next, so they use this instead.
 """
 
 from __future__ import annotations
@@ -34,6 +34,16 @@ class Answer:
         if self.kind == "error":
             return f"error {self.code}" + (f"/{self.detail}" if self.detail else "")
         return self.kind
+
+
+@dataclass
+class Pending:
+    """Calls sent by Client.begin and not yet collected."""
+
+    op: str
+    args_list: list[Any]
+    first: int                          # the id of the first call
+    answers: Optional[list[Answer]]     # known without asking (the process did not start, op not listed)
 
 
 class Client:
@@ -69,36 +79,39 @@ class Client:
     def call_many(self, op: str, args_list: list[Any]) -> list[Answer]:
         """Calls of one op, pipelined: all sent in one write, answered in order. After a failure
         the process is restarted for the calls after the failing one."""
-        answers: list[Answer] = []
-        while len(answers) < len(args_list):
-            failed = self._ensure()
-            if failed is not None:
-                return answers + [failed] * (len(args_list) - len(answers))
-            if op not in self.ops:
-                return answers + [Answer("unsupported", note="op not listed in hello")] * (len(args_list) - len(answers))
-            answers.extend(self._pipeline(op, args_list[len(answers):]))
-        return answers
+        return self.end(self.begin(op, args_list))
 
-    def _pipeline(self, op: str, args_list: list[Any]) -> list[Answer]:
-        """As many answers as the process gives before a failure (which ends the list and the process)."""
-        op_json = orjson.dumps(op)
+    def begin(self, op: str, args_list: list[Any]) -> "Pending":
+        """Send the calls and return at once, so that several implementations work on one batch
+        at the same time; `end` collects the answers."""
+        failed = self._ensure()
+        if failed is None and op not in self.ops:
+            failed = Answer("unsupported", note="op not listed in hello")
+        if failed is not None:
+            return Pending(op, args_list, -1, [failed] * len(args_list))
         first = self.next_id
-        lines = []
-        for k, args in enumerate(args_list):
-            raw = args if isinstance(args, bytes) else dumps(args)
-            lines.append(b'{"type":"call","id":%d,"op":%s,"args":%s}\n' % (first + k, op_json, raw))
+        op_json = orjson.dumps(op)
+        lines = [b'{"type":"call","id":%d,"op":%s,"args":%s}\n'
+                 % (first + k, op_json, args if isinstance(args, bytes) else dumps(args))
+                 for k, args in enumerate(args_list)]
         self.next_id += len(args_list)
         self.calls += len(args_list)
         self.proc.send_lines(lines)
+        return Pending(op, args_list, first, None)
+
+    def end(self, pending: "Pending") -> list[Answer]:
+        if pending.answers is not None:
+            return pending.answers
         out: list[Answer] = []
-        for k in range(len(args_list)):
+        for k in range(len(pending.args_list)):
             diag = Diagnostics()
-            reply, failure = await_reply(self.proc, first + k, time.monotonic() + self.s.timeout, diag)
+            reply, failure = await_reply(self.proc, pending.first + k, time.monotonic() + self.s.timeout, diag)
             if failure is not None:
                 self.proc.kill()
                 self.proc = None
                 out.append(Answer(failure[0], note=failure[1], diagnostics=diag.render()))
-                return out
+                rest = pending.args_list[k + 1:]
+                return out + (self.call_many(pending.op, rest) if rest else [])
             out.append(_answer(reply, diag))
         return out
 

@@ -13,7 +13,26 @@ from typing import Any, Optional
 
 from .catalogue import catalogue
 
+# The one map of the runner between non-finite doubles and their JSON strings (spec/numerics.md#numbers-in-json).
 NONFINITE = {"NaN": math.nan, "Infinity": math.inf, "-Infinity": -math.inf}
+
+
+def nonfinite_string(x: float) -> str:
+    """The JSON string of a non-finite double."""
+    return "NaN" if x != x else ("Infinity" if x > 0 else "-Infinity")
+
+
+def has_nonfinite(v: Any) -> bool:
+    """Whether a JSON value holds a non-finite double, as a string or (read from a bare token) a float."""
+    if isinstance(v, str):
+        return v in NONFINITE
+    if isinstance(v, float):
+        return not math.isfinite(v)
+    if isinstance(v, list):
+        return any(has_nonfinite(x) for x in v)
+    if isinstance(v, dict):
+        return any(has_nonfinite(x) for x in v.values())
+    return False
 
 
 @dataclass

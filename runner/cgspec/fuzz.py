@@ -7,29 +7,39 @@ shrunk by hypothesis to a minimal input and written as a regression vector, with
 expected value taken from the independent oracle (never from an implementation); where
 no oracle covers the op, the shrunk input and every answer are written under
 results/fuzz/ for a person to decide.
+
+Inputs are generated in batches: one hypothesis example is a list of up to DRAWN argument
+sets, recombined (`recombine`) into BATCH inputs that go to every implementation at once
+(pipelined, all implementations working at the same time) and are compared as the answers
+arrive. Hypothesis shrinks the drawn list like any other value, so a failure still ends
+as one minimal input.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import random
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any, Callable, Optional
 
-from hypothesis import HealthCheck, Phase, given, seed as hseed, settings
+import orjson
+from hypothesis import HealthCheck, Phase, given, seed as hseed, settings, strategies as st
 from hypothesis.errors import Unsatisfiable
 
 from . import oracle
-from .cases import load_file
+from .cases import dumps, load_file
 from .catalogue import catalogue
 from .client import Answer, Client
-from .compare import compare
+from .compare import compare, has_nonfinite
 from .paths import CASES, ROOT
-from .strategies import NONFINITE, args_for
+from .strategies import args_for
 
 PROFILES = {"ci": 300, "long": 20000}
+DRAWN = 6       # argument sets hypothesis draws per example
+BATCH = 192     # inputs per example after recombination (sent to every implementation at once)
 
 
 class Disagreement(Exception):
@@ -52,30 +62,59 @@ class OpFuzz:
     written: Optional[str] = None
     compared: int = 0            # examples where at least two implementations answered
     results: int = 0             # examples answered with a result (not an error): the strategy's reach
+    seeds: list[int] = field(default_factory=list)
+    drawn: int = 0               # argument sets hypothesis drew (the rest are recombinations)
 
     @property
     def rate(self) -> float:
         return self.examples / self.seconds if self.seconds else 0.0
 
+    def add(self, other: "OpFuzz") -> None:
+        """Merge another run of the same op and profile (a later seed) into this one."""
+        self.examples += other.examples
+        self.drawn += other.drawn
+        self.seconds += other.seconds
+        self.compared += other.compared
+        self.results += other.results
+        self.seeds += other.seeds
+        if self.problem is None and other.problem is not None:
+            self.problem, self.args, self.answers = other.problem, other.args, other.answers
 
-def _nonfinite_inside(v: Any) -> bool:
-    if isinstance(v, str):
-        return v in NONFINITE
-    if isinstance(v, float):
-        return v != v or v in (float("inf"), float("-inf"))
-    if isinstance(v, list):
-        return any(_nonfinite_inside(x) for x in v)
-    if isinstance(v, dict):
-        return any(_nonfinite_inside(x) for x in v.values())
-    return False
+
+_NONFINITE_BYTES = (b'"NaN"', b'Infinity"')
+
+
+def agree_bytewise(answers: dict[str, Answer]) -> bool:
+    """Every implementation answered, with the same canonical bytes and nothing non-finite:
+    agreement at every level, found without walking the values."""
+    first: Optional[bytes] = None
+    for a in answers.values():
+        if a.kind == "result":
+            try:
+                b = b"r" + orjson.dumps(a.value, option=orjson.OPT_SORT_KEYS)
+            except TypeError:
+                return False
+            if _NONFINITE_BYTES[0] in b or _NONFINITE_BYTES[1] in b:
+                return False
+        elif a.kind == "error":
+            b = f"e{a.code}/{a.detail}".encode()
+        else:
+            return False
+        if first is None:
+            first = b
+        elif b != first:
+            return False
+    return True
 
 
 def disagreement(op: str, answers: dict[str, Answer], level: str) -> Optional[str]:
     """Why these answers to one call are not acceptable together, or None."""
+    if agree_bytewise(answers):
+        return None
     for label, a in answers.items():
         if a.kind in ("crash", "timeout", "protocol-error"):
             return f"{label}: {a.kind} ({a.note})"
-        if a.kind == "result" and _nonfinite_inside(a.value):
+        if a.kind == "result" and has_nonfinite(a.value):
             return f"{label}: a non-finite value in the result"
     voting = {label: a for label, a in answers.items() if a.kind in ("result", "error")}
     if len(voting) < 2:
@@ -94,23 +133,111 @@ def disagreement(op: str, answers: dict[str, Answer], level: str) -> Optional[st
     return None
 
 
-def fuzz_op(op: str, clients: list[Client], examples: int, seed: int, level: str,
-            nonfinite: bool) -> OpFuzz:
-    out = OpFuzz(op, nonfinite)
+@st.composite
+def batches(draw, op: str, nonfinite: bool, size: int) -> list[dict[str, Any]]:
+    """A list of up to `size` argument sets drawn by hypothesis: mostly `size` of them (so each
+    example keeps the pipeline full); where hypothesis shrinks, the size shrinks to 1."""
+    n = size if draw(st.integers(0, 7)) else draw(st.integers(1, size))
+    return draw(st.lists(args_for(op, nonfinite), min_size=n, max_size=n))
 
-    @settings(max_examples=examples, deadline=None, database=None, report_multiple_bugs=False,
-              suppress_health_check=list(HealthCheck), phases=[Phase.generate, Phase.shrink])
-    @given(args_for(op, nonfinite))
-    def prop(args: dict[str, Any]) -> None:
-        out.examples += 1
-        answers = {c.impl.label: c.call(op, args) for c in clients}
-        if sum(a.kind in ("result", "error") for a in answers.values()) >= 2:
-            out.compared += 1
-        if any(a.kind == "result" for a in answers.values()):
-            out.results += 1
-        problem = disagreement(op, answers, level)
-        if problem:
-            raise Disagreement(problem, args, answers)
+
+def _slots(args: dict[str, Any]) -> list[tuple[str, Optional[Any]]]:
+    """The recombinable parts of an argument set: each top-level argument, or, for a window-like
+    object of scalars or a point/vec3 of numbers, each of its fields or coordinates."""
+    out: list[tuple[str, Optional[Any]]] = []
+    for k, v in args.items():
+        if isinstance(v, dict) and v and all(not isinstance(x, (dict, list)) for x in v.values()):
+            out += [(k, f) for f in v]
+        elif isinstance(v, list) and 2 <= len(v) <= 3 and all(not isinstance(x, (dict, list)) for x in v):
+            out += [(k, i) for i in range(len(v))]
+        else:
+            out.append((k, None))
+    return out
+
+
+def recombine(drawn: list[dict[str, Any]], limit: int) -> list[dict[str, Any]]:
+    """The drawn argument sets first, then up to `limit` in all that take each part (an argument,
+    a window field, a coordinate) from one of the drawn sets, chosen by a fixed-seed random
+    generator (deterministic). Every value came from the op's own edge-biased strategy, so
+    the new sets are as boundary-heavy, at a fraction of hypothesis's cost per drawn set.
+    Drawn sets of different shapes are not mixed; a shrunk list of one set gives that set."""
+    out = list(drawn)
+    slots = _slots(drawn[0]) if drawn else []
+    if len(drawn) < 2 or any(_slots(d) != slots for d in drawn[1:]):
+        return out
+    rng = random.Random(len(drawn))
+    # per slot, its distinct values (by repr: -0.0 is not 0.0) and each drawn set's choice among them
+    values: list[list[Any]] = []
+    chosen: list[list[int]] = []
+    for key, sub in slots:
+        distinct: dict[str, int] = {}
+        vals: list[Any] = []
+        ids = []
+        for d in drawn:
+            v = d[key] if sub is None else d[key][sub]
+            r = repr(v)
+            if r not in distinct:
+                distinct[r] = len(vals)
+                vals.append(v)
+            ids.append(distinct[r])
+        values.append(vals)
+        chosen.append(ids)
+    seen = {tuple(chosen[j][i] for j in range(len(slots))) for i in range(len(drawn))}
+    space = 1
+    for vals in values:
+        space *= len(vals)
+    groups: dict[str, list[int]] = {}
+    for j, (key, sub) in enumerate(slots):
+        groups.setdefault(key, []).append(j)
+    shapes = [(key, js, slots[js[0]][1] is None, isinstance(drawn[0][key], dict)) for key, js in groups.items()]
+    sizes = [len(vals) for vals in values]
+    target = min(limit, len(drawn) + space - len(seen))    # every distinct set at most once
+    while len(out) < target:
+        picks = tuple(rng.randrange(k) for k in sizes)
+        if picks in seen:
+            continue
+        seen.add(picks)
+        new: dict[str, Any] = {}
+        for key, js, whole, is_dict in shapes:
+            if whole:
+                new[key] = values[js[0]][picks[js[0]]]
+            elif is_dict:
+                new[key] = {slots[j][1]: values[j][picks[j]] for j in js}
+            else:
+                new[key] = [values[j][picks[j]] for j in js]
+        out.append(new)
+    return out
+
+
+def fuzz_op(op: str, clients: list[Client], examples: int, seed: int, level: str,
+            nonfinite: bool, batch: int = BATCH, drawn: int = DRAWN,
+            progress: Optional[Callable[[int], None]] = None) -> OpFuzz:
+    """About `examples` inputs of op across the clients, from `seed`: each hypothesis example
+    draws `drawn` argument sets and recombines them into `batch` inputs."""
+    out = OpFuzz(op, nonfinite, seeds=[seed])
+    progress = progress or (lambda n: None)
+
+    @settings(max_examples=max(1, -(-examples // batch)), deadline=None, database=None,
+              report_multiple_bugs=False, suppress_health_check=list(HealthCheck),
+              phases=[Phase.generate, Phase.shrink])
+    @given(batches(op, nonfinite, drawn))
+    def prop(drawn_args: list[dict[str, Any]]) -> None:
+        batch_args = recombine(drawn_args, batch)
+        raws = [dumps(a) for a in batch_args]
+        pending = [(c, c.begin(op, raws)) for c in clients]     # every implementation at work at once
+        replies = {c.impl.label: c.end(p) for c, p in pending}
+        out.examples += len(batch_args)
+        out.drawn += len(drawn_args)
+        progress(len(batch_args))
+        for k, args in enumerate(batch_args):
+            answers = {label: got[k] for label, got in replies.items()}
+            if sum(a.kind in ("result", "error") for a in answers.values()) >= 2:
+                out.compared += 1
+            if any(a.kind == "result" for a in answers.values()):
+                out.results += 1
+            problem = disagreement(op, answers, level)
+            if problem:
+                raise Disagreement(problem, args, answers)
 
     start = time.monotonic()
     try:

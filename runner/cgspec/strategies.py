@@ -15,19 +15,40 @@ strings "NaN", "Infinity" and "-Infinity" of spec/numerics.md.
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Any, Callable
 
 from hypothesis import strategies as st
 
 from .catalogue import catalogue
+from .compare import NONFINITE as NONFINITE_VALUES, has_nonfinite, nonfinite_string
 
 INT32_MIN, INT32_MAX = -2147483648, 2147483647
 SUBNORMALS = [5e-324, -5e-324, 2.2250738585072009e-308, -1e-310]
 HUGE = [1e300, -1e300, 1.7e308, -1.7e308, 1.7976931348623157e308, -1.7976931348623157e308]
-NONFINITE = ["NaN", "Infinity", "-Infinity"]
+NONFINITE = list(NONFINITE_VALUES)
 
 
+def memo(factory: Callable[..., st.SearchStrategy]) -> Callable[..., st.SearchStrategy]:
+    """Build each strategy of a pure factory once per distinct arguments (keyed by repr, so
+    -0.0 and 0.0 differ): hypothesis validates a strategy on its first draw, which costs far
+    more than drawing from it, and the composites below ask for the same ones again and again."""
+    cache: dict[str, st.SearchStrategy] = {}
+
+    @functools.wraps(factory)
+    def cached(*args: Any, **kwargs: Any) -> st.SearchStrategy:
+        key = repr((args, sorted(kwargs.items())))
+        strategy = cache.get(key)
+        if strategy is None:
+            if len(cache) >= 4096:
+                cache.clear()
+            strategy = cache[key] = factory(*args, **kwargs)
+        return strategy
+    return cached
+
+
+@memo
 def nudge(x: float) -> st.SearchStrategy[float]:
     """x, or one or two ulps either side of it (never past the largest finite double)."""
     up = math.nextafter(x, math.inf)
@@ -36,10 +57,12 @@ def nudge(x: float) -> st.SearchStrategy[float]:
     return st.sampled_from([v for v in near if math.isfinite(v)])
 
 
+@memo
 def special_doubles() -> st.SearchStrategy[float]:
     return st.sampled_from([0.0, -0.0, 1.0, -1.0, 0.5, -0.5] + SUBNORMALS + HUGE)
 
 
+@memo
 def doubles(nonfinite: bool = False, magnitude: float = 1e6) -> st.SearchStrategy[Any]:
     """Edge-biased doubles: specials, small integers, dyadics, moderate and any finite values."""
     parts = [
@@ -54,6 +77,7 @@ def doubles(nonfinite: bool = False, magnitude: float = 1e6) -> st.SearchStrateg
     return st.one_of(*parts)
 
 
+@memo
 def int32s() -> st.SearchStrategy[int]:
     edges = [0, 1, -1, 24, 25, 26, -24, -25, -26, 49, 50, 51, -49, -50, -51, INT32_MIN, INT32_MAX,
              INT32_MIN + 1, INT32_MAX - 1]
@@ -91,6 +115,17 @@ def _finite_window(w: dict[str, Any]) -> bool:
     return all(isinstance(v, float) and math.isfinite(v) for v in w.values())
 
 
+@memo
+def _axis(lo: float, hi: float, span: float) -> st.SearchStrategy[float]:
+    """A coordinate placed with respect to [lo, hi] (see near_window)."""
+    return st.one_of(
+        st.sampled_from([lo, hi]).flatmap(nudge),
+        st.floats(lo, hi, allow_nan=False) if lo < hi else st.just(lo),
+        st.floats(lo - 2 * span, hi + 2 * span, allow_nan=False, allow_infinity=False),
+        st.integers(-3, 3).map(lambda k: lo + k * span / 2),
+    )
+
+
 @st.composite
 def near_window(draw, w: dict[str, Any], nonfinite: bool = False) -> list[Any]:
     """A point placed with respect to w: on an edge or corner, one ulp either side, inside, outside."""
@@ -102,14 +137,7 @@ def near_window(draw, w: dict[str, Any], nonfinite: bool = False) -> list[Any]:
     if not math.isfinite(span):
         span = 1.0
 
-    def axis(lo: float, hi: float) -> st.SearchStrategy[float]:
-        return st.one_of(
-            st.sampled_from([lo, hi]).flatmap(nudge),
-            st.floats(lo, hi, allow_nan=False) if lo < hi else st.just(lo),
-            st.floats(lo - 2 * span, hi + 2 * span, allow_nan=False, allow_infinity=False),
-            st.integers(-3, 3).map(lambda k: lo + k * span / 2),
-        )
-    p = [draw(axis(*xs)), draw(axis(*ys))]
+    p = [draw(_axis(*xs, span)), draw(_axis(*ys, span))]
     if nonfinite and draw(st.integers(0, 9)) == 0:
         p[draw(st.integers(0, 1))] = draw(st.sampled_from(NONFINITE))
     return p
@@ -254,6 +282,7 @@ def images(draw, valid_only: bool = False) -> dict[str, Any]:
     return img
 
 
+@memo
 def index_near(n: int) -> st.SearchStrategy[int]:
     """Indices of [0, n) mostly, and around it: on both ends, one past, the int64 extremes."""
     inside = st.integers(0, n - 1) if n > 0 else st.just(0)
@@ -276,6 +305,7 @@ def image_gradient_args(draw, nonfinite: bool = False) -> dict[str, Any]:
             "edge": draw(st.sampled_from(["clamp", "wrap", "mirror"]))}
 
 
+@memo
 def periodic_doubles(periods: list[float], nonfinite: bool = False) -> st.SearchStrategy[Any]:
     """Values on the period boundaries (k * p, k * p / 2, one or two ulps either side), the
     int32 limits, and ordinary doubles."""
@@ -286,10 +316,12 @@ def periodic_doubles(periods: list[float], nonfinite: bool = False) -> st.Search
     return st.one_of(edges, edges, limits, doubles(nonfinite, magnitude=1e3))
 
 
+@memo
 def modes() -> st.SearchStrategy[str]:
     return st.sampled_from(["lecture", "periodic", "lecture", "periodic", "seamless"])
 
 
+@memo
 def dims() -> st.SearchStrategy[int]:
     return st.one_of(st.integers(1, 100), st.sampled_from([0, -1, 1, 2, 50, INT32_MAX, INT32_MAX + 1]))
 
@@ -320,6 +352,7 @@ def stretch_args(draw, nonfinite: bool = False) -> dict[str, Any]:
     return {"x": p[0], "y": p[1], "region": region, "width": draw(dims()), "height": draw(dims())}
 
 
+@memo
 def vectors3(nonfinite: bool = False, magnitude: float = 1e3) -> st.SearchStrategy[list[Any]]:
     axis = st.sampled_from([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0],
                             [0.0, -0.0, 1.0], [0.0, 0.0, 0.0], [1.0, 1.0, 1.0]])
@@ -494,22 +527,12 @@ def register(op: str, strategy: Callable[[bool], st.SearchStrategy[dict[str, Any
 
 def _encode(v: Any) -> Any:
     if isinstance(v, float) and not math.isfinite(v):
-        return "NaN" if v != v else ("Infinity" if v > 0 else "-Infinity")
+        return nonfinite_string(v)
     if isinstance(v, list):
         return [_encode(x) for x in v]
     if isinstance(v, dict):
         return {k: _encode(x) for k, x in v.items()}
     return v
-
-
-def _has_nonfinite(v: Any) -> bool:
-    if isinstance(v, str):
-        return v in NONFINITE
-    if isinstance(v, list):
-        return any(_has_nonfinite(x) for x in v)
-    if isinstance(v, dict):
-        return any(_has_nonfinite(x) for x in v.values())
-    return False
 
 
 def args_for(op: str, nonfinite: bool = False) -> st.SearchStrategy[dict[str, Any]]:
@@ -521,4 +544,4 @@ def args_for(op: str, nonfinite: bool = False) -> st.SearchStrategy[dict[str, An
         spec = catalogue().ops[op]
         s = st.fixed_dictionaries({k: from_type(v, nonfinite) for k, v in spec.args.items()})
     s = s.map(_encode)
-    return s if nonfinite else s.filter(lambda a: not _has_nonfinite(a))
+    return s if nonfinite else s.filter(lambda a: not has_nonfinite(a))

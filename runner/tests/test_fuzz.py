@@ -6,11 +6,13 @@ import json
 import sys
 from pathlib import Path
 
-from cgspec.client import Client
-from cgspec.fuzz import disagreement, fuzz_op, write_regression
-from cgspec.client import Answer
-from cgspec.impls import reference
-from cgspec.run import Implementation, Settings
+import pytest
+
+from cgspec import oracle
+from cgspec.client import Answer, Client
+from cgspec.fuzz import disagreement, fuzz_op, recombine, write_regression
+from cgspec.impls import Implementation, reference
+from cgspec.session import Settings
 from cgspec.validate import validate_files
 
 MUTANT = Path(__file__).parent / "fakes" / "mutant_python.py"
@@ -61,3 +63,59 @@ def test_fuzz_finds_shrinks_and_records_a_planted_bug(tmp_path):
     cases = load_cases([path])
     assert run_implementation(reference("python"), cases).results[0].outcome == "pass"
     assert run_implementation(mutant("cs-order"), cases).results[0].outcome == "fail"
+
+
+PLANTED = Path(__file__).parent / "fakes" / "planted.py"
+
+
+@pytest.mark.parametrize("op", ["clip.outcode", "bump.pattern", "texture.checks", "uv.plane_coords", "ppm.decode"])
+def test_a_planted_disagreement_in_each_area_gets_the_oracles_expected_value(op, tmp_path):
+    planted = Implementation(f"planted-{op}", [sys.executable, str(PLANTED)], env={"PLANT_OP": op, **_env()})
+    clients = [Client(reference("python"), Settings(timeout=5)), Client(planted, Settings(timeout=5))]
+    try:
+        f = fuzz_op(op, clients, 200, 0, "strict", False)
+    finally:
+        for c in clients:
+            c.close()
+    assert f.problem is not None
+    assert "answers result" in f.problem and "error degenerate" in f.problem
+    where = write_regression(f, 0, cases_dir=tmp_path, pending_dir=tmp_path / "pending")
+    path = tmp_path / "regressions" / f"{op.replace('.', '_')}.json"
+    assert Path(where) == path, "no oracle expected value: written for a person to decide"
+    case = json.loads(path.read_text())["cases"][0]
+    kind, value = oracle.spec_call(op, f.args)
+    assert kind == "result" and case["expect"] == value
+    assert validate_files([path]) == ([], 1)
+    from cgspec.cases import load_cases
+    from cgspec.run import run_implementation
+    cases = load_cases([path])
+    assert run_implementation(reference("python"), cases).results[0].outcome == "pass"
+    assert run_implementation(planted, cases).results[0].outcome == "error-mismatch"
+
+
+def test_recombined_batches_shrink_to_one_minimal_input():
+    """The planted cs-order bug found through batches: the shrunk input is one argument set,
+    and hypothesis shrank it (small dyadic coordinates, not a raw draw)."""
+    clients = [Client(reference("python"), Settings(timeout=5)), Client(mutant("cs-order"), Settings(timeout=5))]
+    try:
+        f = fuzz_op("clip.cohen_sutherland", clients, 2000, 0, "strict", False)
+    finally:
+        for c in clients:
+            c.close()
+    assert f.problem is not None
+    assert set(f.args) == {"p0", "p1", "window"}
+    coords = [*f.args["p0"], *f.args["p1"], *f.args["window"].values()]
+    assert all(abs(v) <= 1000 and float(4 * v).is_integer() for v in coords), f.args
+
+
+def test_recombine_is_deterministic_and_keeps_the_drawn_sets_first():
+    drawn = [{"point": [float(i), -float(i)], "window": {"xmin": 0.0, "ymin": 0.0, "xmax": float(i), "ymax": 1.0}}
+             for i in range(1, 4)]
+    a, b = recombine(drawn, 50), recombine(drawn, 50)
+    # point x, point y and xmax take 3 values each; xmin, ymin, ymax one: 27 distinct sets in all
+    assert a == b and a[:3] == drawn and len(a) == 27
+    assert len({json.dumps(x) for x in a}) == 27              # each once
+    assert len(recombine(drawn, 10)) == 10
+    assert recombine(drawn[:1], 50) == drawn[:1]               # one set: nothing to mix
+    one_slot = [{"data": "QQ=="}, {"data": "Qg=="}]
+    assert recombine(one_slot, 50) == one_slot                 # nothing new to make
