@@ -36,14 +36,15 @@ def _select(cases, op_globs: list[str]):
 
 def cmd_run(a: argparse.Namespace) -> int:
     files = case_files(a.cases)
-    cases = _select(load_cases(files), a.op)
+    digest = vector_set_hash(files)
+    cases = _select(load_cases(files, digest), a.op)
     if not cases:
         print("no cases selected", file=sys.stderr)
         return 2
     impls = _impls(a.impl)
     settings = Settings(level=a.level, timeout=a.timeout, start_timeout=max(a.timeout, a.start_timeout),
                         window=a.window, max_failed_sessions=a.max_failed_sessions)
-    rep = RunReport([], a.level, vector_set_hash(files), [display_path(f) for f in files])
+    rep = RunReport([], a.level, digest, [display_path(f) for f in files])
     err = Console(stderr=True)
     show_progress = err.is_terminal and not a.quiet
     with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
@@ -110,52 +111,52 @@ def cmd_validate(a: argparse.Namespace) -> int:
 
 
 def cmd_fuzz(a: argparse.Namespace) -> int:
-    from .client import Client
-    from .fuzz import PROFILES, fuzz_op, write_regression
+    import os
+
+    from .fuzz import PROFILES, merge, run_shards, shards_for, write_regression
 
     cat = catalogue()
     ops = [o for o in sorted(cat.ops) if not a.op or any(fnmatch.fnmatchcase(o, g) for g in a.op)]
     if not ops:
         print("no ops selected", file=sys.stderr)
         return 2
-    impls = _impls(a.impl)
+    impl_specs = a.impl or [i.label for i in available_references()]
+    for spec in impl_specs:
+        parse_impl(spec)                 # a bad --impl fails here, not in a worker
     examples = a.examples or PROFILES[a.profile]
-    settings = Settings(level=a.level, timeout=a.timeout, start_timeout=max(a.timeout, 10.0))
-    clients = [Client(i, settings) for i in impls]
+    workers = a.workers if a.workers is not None else (os.cpu_count() or 1)
+    shards = shards_for(ops, impl_specs, examples, a.seed, a.level, a.timeout, a.seconds, a.seed_ranges)
+    workers = min(workers, len(shards))
     console = Console()
     budget = f" · {a.seconds:g} s budget" if a.seconds else ""
+    where = f"Dask {a.scheduler}" if a.scheduler else f"{workers} worker process{'es' if workers > 1 else ''}"
     console.print(f"cgspec fuzz · profile {a.profile} · {examples} examples per op (+{max(examples // 4, 20)} "
-                  f"non-finite) per round · seed {a.seed}{budget} · level {a.level} · "
-                  f"{', '.join(i.label for i in impls)}")
-    runs = [(op, nonfinite) for op in ops for nonfinite in (False, True)]
-    share = a.seconds / len(runs) if a.seconds else 0.0
-    results = []
+                  f"non-finite) · seed {a.seed}{budget} · level {a.level} · {', '.join(impl_specs)} · "
+                  f"{len(shards)} shards on {where}")
     started = time.monotonic()
     with Progress(TextColumn("{task.description}"), TextColumn("{task.completed:>9,.0f} examples"),
                   TextColumn("{task.fields[rate]:>7,.0f}/s"), TextColumn("{task.fields[problems]} problems"),
-                  TimeElapsedColumn(), console=console, transient=True,
+                  TextColumn("{task.fields[shards]}"), TimeElapsedColumn(), console=console, transient=True,
                   disable=not console.is_terminal) as progress:
-        task = progress.add_task("fuzz", total=None, rate=0.0, problems=0)
+        task = progress.add_task("fuzz", total=None, rate=0.0, problems=0, shards=f"0/{len(shards)} shards")
+        done = {"shards": 0, "problems": 0}
 
         def advance(n: int) -> None:
-            progress.update(task, advance=n, rate=progress.tasks[0].completed / max(time.monotonic() - started, 1e-9))
-        try:
-            for op, nonfinite in runs:
-                progress.update(task, description=f"{op} {'non-finite' if nonfinite else 'finite'}")
-                n = max(examples // 4, 20) if nonfinite else examples
-                f = fuzz_op(op, clients, n, a.seed, a.level, nonfinite, progress=advance)
-                seed = a.seed + 1
-                while share and f.problem is None and f.seconds < share:   # more rounds, later seeds
-                    f.add(fuzz_op(op, clients, n, seed, a.level, nonfinite, progress=advance))
-                    seed += 1
-                if f.problem:
-                    f.written = write_regression(f, f.seeds[-1]) if a.write else "not written (--no-write)"
-                    progress.update(task, problems=sum(r.problem is not None for r in results) + 1)
-                results.append(f)
-        finally:
-            for c in clients:
-                c.close()
-    print_fuzz_report(console, results, time.monotonic() - started, len(impls))
+            progress.update(task, advance=n,
+                            rate=progress.tasks[0].completed / max(time.monotonic() - started, 1e-9))
+
+        def finished(f) -> None:
+            done["shards"] += 1
+            done["problems"] += f.problem is not None
+            if workers > 1 or a.scheduler:
+                advance(f.examples)
+            progress.update(task, description=f.op, problems=done["problems"],
+                            shards=f"{done['shards']}/{len(shards)} shards")
+        results = merge(shards, run_shards(shards, workers, a.scheduler, finished, advance))
+    for f in results:
+        if f.problem:
+            f.written = write_regression(f, f.seeds[-1]) if a.write else "not written (--no-write)"
+    print_fuzz_report(console, results, time.monotonic() - started, len(impl_specs))
     return 1 if any(f.problem for f in results) else 0
 
 
@@ -237,6 +238,13 @@ def build_parser(argv: Optional[list[str]] = None) -> argparse.ArgumentParser:
     fz.add_argument("--seconds", type=float, default=0.0, metavar="N",
                     help="a time budget: each op gets its share of N seconds, in rounds of the profile's "
                          "examples with seeds SEED, SEED+1, ... (default: one round)")
+    fz.add_argument("--workers", type=int, default=None, metavar="N",
+                    help="worker processes to shard over (default: one per core; 1: in this process)")
+    fz.add_argument("--scheduler", metavar="ADDRESS",
+                    help="run the shards on the Dask cluster at ADDRESS (tcp://host:8786), or on a "
+                         "LocalCluster of N workers here with local:N (needs cgspec[dask])")
+    fz.add_argument("--seed-ranges", type=int, default=1, metavar="K",
+                    help="cut each op into K seed ranges (shards), each with 1/K of the examples")
     fz.add_argument("--no-write", dest="write", action="store_false",
                     help="do not write shrunk failures as regression vectors")
     fz.set_defaults(func=cmd_fuzz)

@@ -297,3 +297,141 @@ def write_regression(f: OpFuzz, seed: int, cases_dir: Path = CASES, pending_dir:
         return str(path.relative_to(ROOT))
     except ValueError:
         return str(path)
+
+
+# --- sharding: a process pool, or a Dask cluster ----------------------------------------
+
+@dataclass(frozen=True)
+class Shard:
+    """One unit of a campaign: an op's finite or non-finite inputs from one seed (and, with a
+    time budget, the seeds after it until `seconds` have passed). Everything a worker needs
+    travels in it, so it runs the same on any machine with the same checkout and builds."""
+
+    op: str
+    nonfinite: bool
+    seed: int
+    examples: int
+    level: str
+    impls: tuple[str, ...]          # --impl specs: python, cpp, rust or LABEL=COMMAND
+    timeout: float = 5.0
+    seconds: float = 0.0
+
+
+_WORKER_CLIENTS: dict[tuple[tuple[str, ...], float], list[Client]] = {}
+
+
+def _clients_for(shard: Shard) -> list[Client]:
+    """The worker's clients of the shard's implementations, kept for the worker's life so
+    that later shards do not pay the start-up again."""
+    from .impls import parse_impl
+    from .session import Settings
+
+    key = (shard.impls, shard.timeout)
+    if key not in _WORKER_CLIENTS:
+        if not _WORKER_CLIENTS:
+            import atexit
+            atexit.register(_close_worker_clients)
+        settings = Settings(level=shard.level, timeout=shard.timeout, start_timeout=max(shard.timeout, 10.0))
+        _WORKER_CLIENTS[key] = [Client(parse_impl(s), settings) for s in shard.impls]
+    return _WORKER_CLIENTS[key]
+
+
+def _close_worker_clients() -> None:
+    for clients in _WORKER_CLIENTS.values():
+        for c in clients:
+            c.close()
+    _WORKER_CLIENTS.clear()
+
+
+def run_shard(shard: Shard, clients: Optional[list[Client]] = None,
+              progress: Optional[Callable[[int], None]] = None) -> OpFuzz:
+    """Fuzz one shard: from its seed, and with a time budget further seeds until it is used
+    up or a problem is found. Deterministic for a fixed number of examples."""
+    clients = clients if clients is not None else _clients_for(shard)
+    f = fuzz_op(shard.op, clients, shard.examples, shard.seed, shard.level, shard.nonfinite, progress=progress)
+    seed = shard.seed + 1
+    while shard.seconds and f.problem is None and f.seconds < shard.seconds:
+        f.add(fuzz_op(shard.op, clients, shard.examples, seed, shard.level, shard.nonfinite, progress=progress))
+        seed += 1
+    return f
+
+
+def shards_for(ops: list[str], impls: list[str], examples: int, seed: int, level: str, timeout: float,
+               seconds: float = 0.0, seed_ranges: int = 1) -> list[Shard]:
+    """The campaign cut by op, finite/non-finite and seed range (`seed_ranges` seeds per op,
+    each with its share of the examples), in the order the report lists them."""
+    out = []
+    runs = [(op, nf) for op in ops for nf in (False, True)]
+    for op, nf in runs:
+        n = max(examples // 4, 20) if nf else examples
+        for k in range(seed_ranges):
+            out.append(Shard(op, nf, seed + k * 1_000_003, max(n // seed_ranges, 1), level, tuple(impls),
+                             timeout, seconds / (len(runs) * seed_ranges) if seconds else 0.0))
+    return out
+
+
+def merge(shards: list[Shard], results: list[OpFuzz]) -> list[OpFuzz]:
+    """One OpFuzz per (op, finite/non-finite), merged in shard order: the same shards give the
+    same report however the work was spread."""
+    merged: dict[tuple[str, bool], OpFuzz] = {}
+    for shard, r in sorted(zip(shards, results), key=lambda sr: (sr[0].op, sr[0].nonfinite, sr[0].seed)):
+        key = (shard.op, shard.nonfinite)
+        if key in merged:
+            merged[key].add(r)
+        else:
+            merged[key] = r
+    return list(merged.values())
+
+
+def run_shards(shards: list[Shard], workers: int = 1, scheduler: Optional[str] = None,
+               on_done: Optional[Callable[[OpFuzz], None]] = None,
+               progress: Optional[Callable[[int], None]] = None) -> list[OpFuzz]:
+    """Every shard's result, in shard order: in this process (workers 1, no scheduler), over a
+    process pool of `workers`, or on the Dask cluster at `scheduler` ("local:N" starts a
+    LocalCluster of N single-threaded worker processes here)."""
+    on_done = on_done or (lambda f: None)
+    if scheduler:
+        return _run_on_dask(shards, scheduler, on_done)
+    if workers <= 1:
+        out = []
+        try:
+            for s in shards:
+                out.append(run_shard(s, progress=progress))
+                on_done(out[-1])
+        finally:
+            _close_worker_clients()
+        return out
+    from concurrent.futures import ProcessPoolExecutor
+    import multiprocessing
+    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+        futures = [pool.submit(run_shard, s) for s in shards]
+        out = []
+        for fut in futures:
+            out.append(fut.result())
+            on_done(out[-1])
+        return out
+
+
+def _run_on_dask(shards: list[Shard], scheduler: str, on_done: Callable[[OpFuzz], None]) -> list[OpFuzz]:
+    try:
+        from dask.distributed import Client as DaskClient, LocalCluster
+    except ImportError as e:
+        raise ValueError("--scheduler needs Dask: pip install 'cgspec[dask]'") from e
+    cluster = None
+    if scheduler.startswith("local:"):
+        cluster = LocalCluster(n_workers=int(scheduler.split(":", 1)[1]), threads_per_worker=1,
+                               processes=True, dashboard_address=None)
+        address = cluster
+    else:
+        address = scheduler
+    try:
+        with DaskClient(address) as dc:
+            futures = dc.map(run_shard, shards, pure=False)
+            out = []
+            for fut in futures:
+                out.append(fut.result())
+                on_done(out[-1])
+            return out
+    finally:
+        if cluster is not None:
+            cluster.close()

@@ -176,3 +176,11 @@ def sqrt_rounded(q: Fraction) -> float:
     if lo * lo == q:
         return x if _even(x) else next_down(x)
     return x
+
+
+def c_remainder(a: int, b: int) -> int:
+    """C99 6.5.5: a/b truncates toward zero and a == (a/b)*b + a%b."""
+    q = abs(a) // abs(b)
+    if (a < 0) != (b < 0):
+        q = -q
+    return a - q * b

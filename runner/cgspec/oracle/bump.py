@@ -27,7 +27,8 @@ from typing import Any, Callable
 import mpmath
 
 from . import SpecError
-from .binary64 import (fabs as f_abs, fadd as f_add, fdiv as f_div, fmod as f_fmod, fmul as f_mul,
+from . import args as A
+from .binary64 import (c_remainder, fabs as f_abs, fadd as f_add, fdiv as f_div, fmod as f_fmod, fmul as f_mul,
                        fneg as f_neg, from_int as f_of_int, fsqrt as f_sqrt, fsub as f_sub, isfinite as finite,
                        round_fraction as rn, signed_inf as _inf, signed_zero as _zero)
 
@@ -356,13 +357,6 @@ def c_trunc_int32(x: float) -> int:
     if not -2 ** 31 <= i <= 2 ** 31 - 1:
         raise SpecError("out_of_range", "outside int32")
     return i
-
-
-def c_remainder(a: int, b: int) -> int:
-    q = abs(a) // abs(b)
-    if (a < 0) != (b < 0):
-        q = -q
-    return a - q * b
 
 
 def pattern(name, uu, vv) -> dict:
@@ -831,49 +825,24 @@ def mp_to_double(x) -> float:
 # JSON front end: decode a case's args as spec/numerics.md says, run the pipeline
 # =======================================================================================
 
-_NONFINITE = {"NaN": NAN, "Infinity": INF, "-Infinity": -INF}
-
-
 def _num(v: Any, what: str) -> float:
-    if isinstance(v, bool):
-        raise SpecError("invalid_argument", what)
-    if isinstance(v, int):
-        r = rn(Fraction(v))
-        if not finite(r):
-            raise SpecError("invalid_argument", what)
-        return r
-    if isinstance(v, float):
-        return v
-    if isinstance(v, str) and v in _NONFINITE:
-        return _NONFINITE[v]
-    raise SpecError("invalid_argument", what)
+    return A.number(v, what)
 
 
 def _get(args: Any, name: str) -> Any:
-    if not isinstance(args, dict) or name not in args:
-        raise SpecError("invalid_argument", f"missing {name}")
-    return args[name]
+    return A.get(args, name)
 
 
 def _vec(args, name):
-    v = _get(args, name)
-    if not isinstance(v, list) or len(v) != 3:
-        raise SpecError("invalid_argument", name)
-    return tuple(_num(c, name) for c in v)
+    return A.numbers(A.get(args, name), 3, name)
 
 
 def _int(args, name):
-    v = _get(args, name)
-    if isinstance(v, bool) or not isinstance(v, int) or not -2 ** 63 <= v < 2 ** 63:
-        raise SpecError("invalid_argument", name)
-    return v
+    return A.integer(A.get(args, name), name)
 
 
 def _str(args, name):
-    v = _get(args, name)
-    if not isinstance(v, str):
-        raise SpecError("invalid_argument", name)
-    return v
+    return A.string(A.get(args, name), name)
 
 
 SPEC_OPS = ("bump.blinn_normal", "bump.exact_normal", "bump.frame", "bump.pattern", "bump.apply",

@@ -46,6 +46,7 @@ from fractions import Fraction
 from typing import Any, Optional
 
 from . import SpecError
+from . import args as A
 from .binary64 import fadd, fdiv, fmul, fneg, fsub, isfinite, round_fraction
 
 ORACLE_NAME = "cgspec.oracle.clip (fractions.Fraction)"
@@ -63,28 +64,12 @@ INF = float("inf")
 # Argument decoding (spec/numerics.md#numbers-in-json): JSON values -> doubles.
 # ---------------------------------------------------------------------------------------
 
-_NONFINITE = {"NaN": NAN, "Infinity": INF, "-Infinity": -INF}
-
-
 def _number(v: Any, what: str) -> float:
-    if isinstance(v, bool):
-        raise SpecError("invalid_argument", f"{what}: a boolean is not a number")
-    if isinstance(v, int):
-        r = round_fraction(Fraction(v))
-        if not isfinite(r):
-            raise SpecError("invalid_argument", f"{what}: integer too large")
-        return r
-    if isinstance(v, float):
-        return v
-    if isinstance(v, str) and v in _NONFINITE:
-        return _NONFINITE[v]
-    raise SpecError("invalid_argument", f"{what}: not a number")
+    return A.number(v, what)
 
 
 def _get(args: Any, name: str) -> Any:
-    if not isinstance(args, dict) or name not in args:
-        raise SpecError("invalid_argument", f"missing argument {name}")
-    return args[name]
+    return A.get(args, name)
 
 
 def _finite(x: float, what: str) -> float:

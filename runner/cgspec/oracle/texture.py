@@ -31,7 +31,8 @@ from typing import Any, Callable
 import mpmath
 
 from . import SpecError
-from .binary64 import (fadd, fdiv, fmul, fsqrt, fsub, next_down, next_up, round_fraction as to_double,
+from . import args as A
+from .binary64 import (c_remainder, fadd, fdiv, fmul, fsqrt, fsub, next_down, next_up, round_fraction as to_double,
                        signed_inf as _inf, signed_zero as _zero)
 
 ORACLE_FRACTIONS = "cgspec.oracle.texture (fractions)"
@@ -132,14 +133,6 @@ def cast_floor_int32(x: float) -> int:
     return i
 
 
-def c_remainder(a: int, b: int) -> int:
-    """C99 6.5.5: a/b truncates toward zero and a == (a/b)*b + a%b."""
-    q = abs(a) // abs(b)
-    if (a < 0) != (b < 0):
-        q = -q
-    return a - q * b
-
-
 def euclid_mod(a: int, b: int) -> int:
     """The r in [0, b) with a - r a multiple of b (b > 0)."""
     q = a // b if a >= 0 else -((-a + b - 1) // b)
@@ -152,45 +145,24 @@ def euclid_mod(a: int, b: int) -> int:
 # JSON argument decoding (an independent reading of spec/numerics.md)
 # ---------------------------------------------------------------------------------------
 
-_STRINGS = {"NaN": NAN, "Infinity": INF, "-Infinity": -INF}
-
-
 def _get(args: Any, name: str) -> Any:
-    if not isinstance(args, dict) or name not in args:
-        raise _inv(f"missing {name}")
-    return args[name]
+    return A.get(args, name)
 
 
 def j_number(v: Any) -> float:
-    if type(v) is bool:
-        raise _inv("boolean for a number")
-    if type(v) is int:
-        return to_double(Fraction(v))
-    if type(v) is float:
-        return v
-    if type(v) is str and v in _STRINGS:
-        return _STRINGS[v]
-    raise _inv("not a number")
+    return A.number(v)
 
 
 def j_int(v: Any) -> int:
-    if type(v) is not int:
-        raise _inv("not an integer token")
-    if not INT64_MIN <= v <= INT64_MAX:
-        raise _inv("outside int64")
-    return v
+    return A.integer(v)
 
 
 def j_vec(v: Any, n: int) -> tuple[float, ...]:
-    if not isinstance(v, list) or len(v) != n:
-        raise _inv(f"not {n} numbers")
-    return tuple(j_number(c) for c in v)
+    return A.numbers(v, n)
 
 
 def j_enum(v: Any, allowed: tuple[str, ...]) -> str:
-    if type(v) is not str or v not in allowed:
-        raise _inv("unknown enum")
-    return v
+    return A.enum(v, allowed)
 
 
 def j_dim(v: Any) -> int:
