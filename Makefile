@@ -76,15 +76,15 @@ test-runner: venv
 	$(PY) -m pytest -q runner/tests --ignore=runner/tests/properties
 
 # Invariants, through the protocol, against the three references (bounded, deterministic profile).
-test-properties: venv build
+test-properties: venv build ## invariants through the protocol, bounded profile (batched: 16 inputs per round trip)
 	CGSPEC_PROFILE=ci $(PY) -m pytest -q runner/tests/properties
 
 # Differential fuzzing across the three references: a short run for CI, a long one by hand.
-fuzz-ci: venv build
+fuzz-ci: venv build ## a short differential fuzzing run across the built references
 	$(CGSPEC) fuzz $(IMPLS) --profile ci
 
 # The long profile: properties and differential fuzzing, for FUZZ_MINUTES-ish (see the closing notes).
-fuzz: venv build
+fuzz: venv build ## the long profile: properties and differential fuzzing (over an hour)
 	CGSPEC_PROFILE=long $(PY) -m pytest -q runner/tests/properties
 	$(CGSPEC) fuzz $(IMPLS) --profile long
 
@@ -206,10 +206,13 @@ test-report: venv report-deps
 # `make mutation`: cosmic-ray mutates impl-python's modules one change at a time (in a copy
 # under build/mutation/) and `python -m cgspec.mutation check` runs the vectors on each
 # mutant; prints the share killed and every survivor (MUTATION_MODULES to choose).
-# `make bench-fuzz`: protocol round-trip cost per call for each implementation and
-# differential examples per second, each as a ratio to a baseline measured in the same run.
+# `make bench`: runner checks/s against each driver's own streaming rate, the whole suite's
+# wall time, fuzz examples/s against hypothesis alone and the drivers, and fuzzing over 1 and
+# 2 workers and a LocalCluster: every figure a ratio to a baseline from the same run
+# (BENCH_BEFORE=REV also times that revision's runner; see runner/cgspec/bench.py).
 MUTATION_MODULES ?= clip.py
-.PHONY: mutation bench-fuzz
+BENCH_BEFORE ?=
+.PHONY: mutation bench bench-fuzz
 
 $(VENV)/.mutation: requirements-mutation.txt | venv
 	$(VENV)/bin/pip install -q --disable-pip-version-check -r requirements-mutation.txt
@@ -218,5 +221,7 @@ $(VENV)/.mutation: requirements-mutation.txt | venv
 mutation: venv $(VENV)/.mutation
 	$(PY) -m cgspec.mutation $(foreach m,$(MUTATION_MODULES),--module $(m)) --json build/mutation/results.json
 
-bench-fuzz: venv build
-	$(PY) -m cgspec.bench
+bench: venv build ## speed of run and fuzz as ratios to baselines measured in the same run
+	$(PY) -m cgspec.bench $(if $(BENCH_BEFORE),--before $(BENCH_BEFORE))
+
+bench-fuzz: bench ## the old name of make bench

@@ -14,7 +14,7 @@ from hypothesis import HealthCheck, settings
 
 from cgspec.client import Client
 from cgspec.impls import available_references, parse_impl
-from cgspec.run import Settings
+from cgspec.session import Settings
 
 _QUIET = [HealthCheck.too_slow, HealthCheck.filter_too_much, HealthCheck.data_too_large]
 settings.register_profile("ci", max_examples=2000, derandomize=True, deadline=None, database=None,
@@ -37,3 +37,11 @@ def impl(request):
     with Client(request.param, Settings(timeout=10)) as c:
         yield c
 
+
+def pytest_terminal_summary(terminalreporter):
+    from batched import CHECKED
+    if CHECKED:
+        terminalreporter.write_line(
+            f"properties: {sum(CHECKED.values())} inputs over {len(CHECKED)} properties x implementations "
+            f"(fewest {min(CHECKED.values())}: {min(CHECKED, key=CHECKED.get)}; "
+            f"profile: {settings.default.max_examples} examples per property and implementation)")

@@ -10,7 +10,8 @@ import shutil
 import subprocess
 
 import pytest
-from hypothesis import assume, example, given, strategies as st
+from batched import given_batched
+from hypothesis import assume, example, strategies as st
 
 from cgspec.strategies import ORTHONORMAL_PAIRS, PATTERNS, args_for, ppm_bytes
 
@@ -33,7 +34,7 @@ def cross(a, b):
 
 # --- bump ---------------------------------------------------------------------------------
 
-@given(vec, vec, moderate, moderate, st.sampled_from(["lecture", "unit"]))
+@given_batched(vec, vec, moderate, moderate, st.sampled_from(["lecture", "unit"]))
 def test_d_lies_in_the_tangent_plane(impl, pu, pv, bu, bv, form):
     r = impl.value("bump.blinn_normal", {"pu": pu, "pv": pv, "bu": bu, "bv": bv, "form": form})
     if r is None:
@@ -43,14 +44,14 @@ def test_d_lies_in_the_tangent_plane(impl, pu, pv, bu, bv, form):
     assert abs(dot(d, n)) <= 1e-12 * norm(d) * norm(n) + 1e-300
 
 
-@given(vec, vec, st.sampled_from(["lecture", "unit"]))
+@given_batched(vec, vec, st.sampled_from(["lecture", "unit"]))
 def test_no_bump_leaves_the_normal(impl, pu, pv, form):
     r = impl.value("bump.blinn_normal", {"pu": pu, "pv": pv, "bu": 0.0, "bv": 0.0, "form": form})
     if r is not None:
         assert r["n_prime"] == r["n"]      # == : 0.0 and -0.0 alike
 
 
-@given(vec, vec, moderate, moderate, st.integers(-4, 4), st.integers(-4, 4))
+@given_batched(vec, vec, moderate, moderate, st.integers(-4, 4), st.integers(-4, 4))
 def test_unit_form_does_not_depend_on_the_parametrisation(impl, pu, pv, bu, bv, i, j):
     """Scaling Pu by s = 2^i (so u by 1/s, hence bu by s) and Pv by t = 2^j scales N' = N + D/|N|
     by exactly s*t: every product scales by a power of two and sqrt(4^k x) = 2^k sqrt(x)."""
@@ -63,14 +64,14 @@ def test_unit_form_does_not_depend_on_the_parametrisation(impl, pu, pv, bu, bv, 
     assert scaled["n_prime"] == [s * t * c for c in base["n_prime"]]
 
 
-@given(vec, vec, vec, moderate, moderate)
+@given_batched(vec, vec, vec, moderate, moderate)
 def test_apply_returns_unit_vectors(impl, n, du, dv, bu, bv):
     r = impl.value("bump.apply", {"n": n, "du": du, "dv": dv, "bu": bu, "bv": bv})
     if r is not None:
         assert abs(dot(r, r) - 1.0) <= 4e-16 * 8     # a normalised vector: a few roundings from 1
 
 
-@given(st.sampled_from([p for p in PATTERNS if p != "dimples"]),
+@given_batched(st.sampled_from([p for p in PATTERNS if p != "dimples"]),
        st.floats(-200, 200, allow_nan=False), st.floats(-200, 200, allow_nan=False))
 @example(name="ripples", uu=0.0, vv=16.0625)     # long profile: a shallow crease at a cell border
 def test_pattern_gradient_matches_finite_differences(impl, name, uu, vv):
@@ -95,7 +96,7 @@ def test_pattern_gradient_matches_finite_differences(impl, name, uu, vv):
             assert abs(central - want) <= 1e-5 * (1 + abs(want)), (name, uu, vv, axis, forward, backward, want)
 
 
-@given(st.integers(-3, 3), st.integers(-3, 3), st.sampled_from([(0.5, 0.5), (0.0, 0.0), (1.0, 1.0), (0.25, 0.75)]))
+@given_batched(st.integers(-3, 3), st.integers(-3, 3), st.sampled_from([(0.5, 0.5), (0.0, 0.0), (1.0, 1.0), (0.25, 0.75)]))
 def test_dimples_gradient_is_the_lecture_formula(impl, ku, kv, frac):
     """The lecture's Bu = iu / sqrt(r2) on the integer lattice, C's int cast and remainder
     (spec/bump.md): only non-negative cells have dimples; within a unit cell the result is constant."""
@@ -117,21 +118,21 @@ period_x = st.one_of(st.integers(-10**6, 10**6).map(float), st.integers(-10**6, 
                      st.sampled_from([-50.0, -25.0, -1.0, -0.5, -0.0, 0.0, 24.999999, 25.0, 49.99]))
 
 
-@given(period_x, st.integers(-3, 3))
+@given_batched(period_x, st.integers(-3, 3))
 def test_periodic_stripes_have_period_50_across_zero(impl, x, k):
     a = impl.value("texture.stripes", {"x": x, "mode": "periodic"})
     b = impl.value("texture.stripes", {"x": x + 50.0 * k, "mode": "periodic"})
     assert a == b
 
 
-@given(period_x, period_x, st.integers(-3, 3), st.integers(-3, 3))
+@given_batched(period_x, period_x, st.integers(-3, 3), st.integers(-3, 3))
 def test_periodic_checks_have_period_50_across_zero(impl, x, y, i, j):
     a = impl.value("texture.checks", {"x": x, "y": y, "mode": "periodic"})
     b = impl.value("texture.checks", {"x": x + 50.0 * i, "y": y + 50.0 * j, "mode": "periodic"})
     assert a == b
 
 
-@given(st.sampled_from(ORTHONORMAL_PAIRS), vec, moderate, moderate)
+@given_batched(st.sampled_from(ORTHONORMAL_PAIRS), vec, moderate, moderate)
 def test_plane_coords_inverts_the_plane_equation(impl, uv, p0, a, b):
     u, v = uv
     p = [p0[i] + a * u[i] + b * v[i] for i in range(3)]
@@ -140,7 +141,7 @@ def test_plane_coords_inverts_the_plane_equation(impl, uv, p0, a, b):
     assert abs(got[0] - a) <= 1e-13 * scale and abs(got[1] - b) <= 1e-13 * scale
 
 
-@given(args_for("uv.triangle"))
+@given_batched(args_for("uv.triangle"))
 # long profile: a sliver (the Gram system's error), and a P off the plane by 9.9e-9
 @example(args={"a": [1.0, 0.0, 0.0], "b": [-1.0, 0.0, 0.0], "c": [0.0, 1e-05, 0.0], "p": [0.0, 1.0, 0.0],
                "ta": [0.0, 0.0], "tb": [0.0, 0.0], "tc": [0.0, 0.0]})
@@ -171,7 +172,7 @@ def test_barycentric_weights_sum_to_one_and_reproduce_p(impl, args):
                    for i in range(3))
 
 
-@given(args_for("uv.sphere"))
+@given_batched(args_for("uv.sphere"))
 def test_sphere_mapping_indices_are_in_range(impl, args):
     r = impl.value("uv.sphere", args)
     if r is not None:
@@ -181,7 +182,7 @@ def test_sphere_mapping_indices_are_in_range(impl, args):
 
 # --- PPM ------------------------------------------------------------------------------------
 
-@given(st.one_of(ppm_bytes(), st.binary(max_size=200)))
+@given_batched(st.one_of(ppm_bytes(), st.binary(max_size=200)), recombinable=False)
 def test_ppm_decode_never_crashes(impl, data):
     a = impl.call("ppm.decode", {"data": base64.b64encode(data).decode()})
     assert a.kind in ("result", "error"), (a.kind, a.note)
@@ -200,7 +201,7 @@ def small_rgb(draw):
     return w, h, draw(st.binary(min_size=3 * w * h, max_size=3 * w * h))
 
 
-@given(small_rgb())
+@given_batched(small_rgb(), recombinable=False)
 def test_ppm_round_trips_what_encoders_write(impl, img):
     """Pillow writes P6; netpbm's pnmtoplainpnm turns it into P3 (installed by make apt-deps)."""
     from PIL import Image

@@ -9,7 +9,8 @@ from __future__ import annotations
 import math
 from fractions import Fraction as F
 
-from hypothesis import given, strategies as st
+from batched import given_batched
+from hypothesis import strategies as st
 
 from cgspec.oracle import clip as oracle
 from cgspec.strategies import args_for
@@ -53,7 +54,7 @@ def touching_or_knife_edge(a) -> bool:
     return oracle.near_outcome_flip(tuple(a["p0"]), tuple(a["p1"]), w)
 
 
-@given(args_for("clip.liang_barsky"))
+@given_batched(args_for("clip.liang_barsky"))
 def test_accepted_segments_lie_inside_the_closed_window_exactly(impl, a):
     w = win(a)
     for op in ("clip.cohen_sutherland", "clip.liang_barsky"):
@@ -62,7 +63,7 @@ def test_accepted_segments_lie_inside_the_closed_window_exactly(impl, a):
             assert inside(r["p0"], w) and inside(r["p1"], w), (op, r)
 
 
-@given(args_for("clip.liang_barsky"))
+@given_batched(args_for("clip.liang_barsky"))
 def test_clipped_part_is_a_sub_segment(impl, a):
     lb = impl.value("clip.liang_barsky", a)
     if lb and lb["accepted"]:
@@ -76,7 +77,7 @@ def test_clipped_part_is_a_sub_segment(impl, a):
             assert lo <= cs["p0"][k] <= hi and lo <= cs["p1"][k] <= hi
 
 
-@given(args_for("clip.liang_barsky"))
+@given_batched(args_for("clip.liang_barsky"))
 def test_clipping_is_idempotent(impl, a):
     for op in ("clip.cohen_sutherland", "clip.liang_barsky"):
         r = impl.value(op, a)
@@ -89,7 +90,7 @@ def test_clipping_is_idempotent(impl, a):
                 assert again["t0_boundary"] is None and again["t1_boundary"] is None
 
 
-@given(args_for("clip.liang_barsky"))
+@given_batched(args_for("clip.liang_barsky"))
 def test_reversing_the_segment_reverses_the_result(impl, a):
     rev = {"p0": a["p1"], "p1": a["p0"], "window": a["window"]}
     # Cohen-Sutherland replaces the same physical endpoint at each boundary either way: exact
@@ -109,7 +110,7 @@ def test_reversing_the_segment_reverses_the_result(impl, a):
         assert near_line(lb_rev["p0"], a) and near_line(lb_rev["p1"], a)
 
 
-@given(args_for("clip.liang_barsky"))
+@given_batched(args_for("clip.liang_barsky"))
 def test_cohen_sutherland_and_liang_barsky_agree_on_accept(impl, a):
     cs = impl.value("clip.cohen_sutherland", a)
     lb = impl.value("clip.liang_barsky", a)
@@ -118,7 +119,7 @@ def test_cohen_sutherland_and_liang_barsky_agree_on_accept(impl, a):
         assert touching_or_knife_edge(a), (cs, lb)
 
 
-@given(args_for("clip.outcode"))
+@given_batched(args_for("clip.outcode"))
 def test_outcode_bits_match_the_four_comparisons(impl, a):
     code = impl.value("clip.outcode", a)
     if code is None:
@@ -128,7 +129,7 @@ def test_outcode_bits_match_the_four_comparisons(impl, a):
     assert bool(code & 2) == (x > w["xmax"]) and bool(code & 1) == (x < w["xmin"])
 
 
-@given(args_for("clip.liang_barsky"))
+@given_batched(args_for("clip.liang_barsky"))
 def test_cs_classify_is_the_first_trivial_test(impl, a):
     kind = impl.value("clip.cs_classify", a)
     cs = impl.value("clip.cohen_sutherland", a)
@@ -142,7 +143,7 @@ def test_cs_classify_is_the_first_trivial_test(impl, a):
         assert cs["steps"] != []
 
 
-@given(args_for("clip.liang_barsky"), st.integers(0, 3))
+@given_batched(args_for("clip.liang_barsky"), st.integers(0, 3))
 def test_lb_rule_agrees_with_the_full_algorithm(impl, a, k):
     pq = impl.value("clip.lb_pq", a)
     lb = impl.value("clip.liang_barsky", a)
