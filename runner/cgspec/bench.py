@@ -172,9 +172,9 @@ def main(argv: list[str] | None = None) -> int:
         now, _ = timed(cli + ["run", "--impl", "rust", "--quiet"])
         then, _ = timed(cli + ["run", "--impl", "rust", "--quiet"], env)
         row(f"run rust (s): now vs {a.before}", f"{now:.2f}", f"{a.before}: {then:.2f} s", now / then)
-        row(f"run, whole suite (s): now vs {a.before}", f"{wall:.2f}",
-            f"{a.before}: {timed(cli + ['run', *labels, '--quiet'], env)[0]:.2f} s",
-            wall / timed(cli + ["run", *labels, "--quiet"], env)[0])
+        then_wall, _ = timed(cli + ["run", *labels, "--quiet"], env)
+        row(f"run, whole suite (s): now vs {a.before}", f"{wall:.2f}", f"{a.before}: {then_wall:.2f} s",
+            wall / then_wall)
         fz = ["fuzz", *labels, "--op", FUZZ_OP, "--examples", "2500", "--no-write"]
         then_rate = fuzz_rate_of(timed(cli + fz, env)[1])
         if then_rate:

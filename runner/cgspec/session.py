@@ -160,7 +160,7 @@ def parse_protocol(line: str) -> Optional[dict[str, Any]]:
     return None
 
 
-_LONG_DIGITS = re.compile(r"(?<![0-9.])[0-9]{19}(?![0-9.eE])")   # an integer token of 19+ digits
+_LONG_DIGITS = re.compile(r"(?<![0-9.])[0-9]{19,}(?![0-9.eE])")   # an integer token of 19+ digits
 SLOW = "\0json"    # set on a message the json module read; never a key of a JSON message
 
 
