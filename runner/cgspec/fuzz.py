@@ -17,6 +17,7 @@ as one minimal input.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import random
@@ -412,7 +413,10 @@ def run_shards(shards: list[Shard], workers: int = 1, scheduler: Optional[str] =
         return out
 
 
-def _run_on_dask(shards: list[Shard], scheduler: str, on_done: Callable[[OpFuzz], None]) -> list[OpFuzz]:
+@contextlib.contextmanager
+def dask_client(scheduler: str):
+    """A Dask client of the cluster at `scheduler` (tcp://host:8786), or of a LocalCluster of N
+    single-threaded worker processes here for "local:N"."""
     try:
         from dask.distributed import Client as DaskClient, LocalCluster
     except ImportError as e:
@@ -421,17 +425,19 @@ def _run_on_dask(shards: list[Shard], scheduler: str, on_done: Callable[[OpFuzz]
     if scheduler.startswith("local:"):
         cluster = LocalCluster(n_workers=int(scheduler.split(":", 1)[1]), threads_per_worker=1,
                                processes=True, dashboard_address=None)
-        address = cluster
-    else:
-        address = scheduler
     try:
-        with DaskClient(address) as dc:
-            futures = dc.map(run_shard, shards, pure=False)
-            out = []
-            for fut in futures:
-                out.append(fut.result())
-                on_done(out[-1])
-            return out
+        with DaskClient(cluster or scheduler) as dc:
+            yield dc
     finally:
         if cluster is not None:
             cluster.close()
+
+
+def _run_on_dask(shards: list[Shard], scheduler: str, on_done: Callable[[OpFuzz], None]) -> list[OpFuzz]:
+    with dask_client(scheduler) as dc:
+        futures = dc.map(run_shard, shards, pure=False)
+        out = []
+        for fut in futures:
+            out.append(fut.result())
+            on_done(out[-1])
+        return out

@@ -100,7 +100,7 @@ def cmd_grade(a: argparse.Namespace) -> int:
             return 2
         done = lambda g: None if a.quiet else err.print(g.summary_line(), markup=False)  # noqa: E731
         grades = grade_batch(a.submission, command, cases, files, rubric, opts, a.jobs,
-                             Path(a.reports) if a.reports else None, a.report_format, done)
+                             Path(a.reports) if a.reports else None, a.report_format, done, a.scheduler)
         if a.format == "csv":
             import io
             buf = io.StringIO()
@@ -194,6 +194,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     g.add_argument("--seed", type=int, help="shuffle the order the vectors are sent in (recorded in the report)")
     g.add_argument("--batch", action="store_true", help="SUBMISSION is a folder of submissions: one CSV row each")
     g.add_argument("--jobs", type=int, default=0, help="submissions graded at once with --batch (default: cores)")
+    g.add_argument("--scheduler", metavar="ADDRESS",
+                   help="with --batch: grade on the Dask cluster at ADDRESS, or a LocalCluster of N workers "
+                        "here with local:N (needs cgspec[dask]; each worker needs the same checkout and builds)")
     g.add_argument("--reports", metavar="DIR", help="with --batch: write each submission's report here")
     g.add_argument("--report-format", choices=[f for f in FORMATS if f != "csv"], default="json")
     s = g.add_argument_group("sandbox")
