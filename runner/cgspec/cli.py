@@ -163,12 +163,12 @@ def cmd_fuzz(a: argparse.Namespace) -> int:
 def print_fuzz_report(console: Console, results, wall: float, n_impls: int) -> None:
     """The summary table, then each problem in full (its input and every answer, unwrapped)."""
     table = Table(title="differential fuzzing")
-    for col in ("op", "inputs", "examples", "compared", "results", "examples/s", "verdict"):
+    for col in ("op", "inputs", "examples", "drawn", "compared", "results", "examples/s", "verdict"):
         table.add_column(col, no_wrap=col != "verdict")
     for f in results:
         verdict = f"[red]problem {sum(1 for g in results[:results.index(f) + 1] if g.problem)}[/]" if f.problem \
             else "[green]agree[/]"
-        table.add_row(f.op, "non-finite" if f.nonfinite else "finite", str(f.examples), str(f.compared),
+        table.add_row(f.op, "non-finite" if f.nonfinite else "finite", str(f.examples), str(f.drawn), str(f.compared),
                       str(f.results), f"{f.rate:.0f}", verdict)
     console.print(table)
     problems = [f for f in results if f.problem]

@@ -38,7 +38,7 @@ from .compare import compare, has_nonfinite
 from .paths import CASES, ROOT
 from .strategies import args_for
 
-PROFILES = {"ci": 300, "long": 20000}
+PROFILES = {"ci": 5000, "long": 400000}     # inputs per op (about 1 in 30 drawn, the rest recombined)
 DRAWN = 6       # argument sets hypothesis draws per example
 BATCH = 192     # inputs per example after recombination (sent to every implementation at once)
 
