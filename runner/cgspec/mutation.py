@@ -134,7 +134,7 @@ def check(tree: str, ops: list[str]) -> int:
     cases = [c for c in load_cases(case_files()) if any(fnmatch.fnmatchcase(c.op, g) for g in ops)]
     with Client(impl, Settings(timeout=2.0, start_timeout=10.0)) as client:
         for case in cases:
-            a = client.call(case.op, case.args)
+            a = client.call(case.op, case.wire_args())   # the args as written, as cgspec run sends them
             if a.kind in ("crash", "timeout", "protocol-error"):
                 print(f"{case.id}: {a.kind}")
                 return 1
