@@ -84,13 +84,13 @@ validate: venv ## cgspec validate: every vector file against the schemas and the
 test-runner: venv ## pytest of the runner (oracles, generators, runner, grader; no properties)
 	$(PY) -m pytest -q runner/tests --ignore=runner/tests/properties
 
-test-properties: venv build ## invariants through the protocol on the three references (bounded profile)
+test-properties: venv build ## invariants through the protocol, bounded profile (batched: 16 inputs per round trip)
 	CGSPEC_PROFILE=ci $(PY) -m pytest -q runner/tests/properties
 
-fuzz-ci: venv build ## a short differential fuzzing run across the three references
+fuzz-ci: venv build ## a short differential fuzzing run across the built references
 	$(CGSPEC) fuzz $(IMPLS) --profile ci
 
-fuzz: venv build ## the long profile (over an hour): properties and differential fuzzing
+fuzz: venv build ## the long profile: properties and differential fuzzing (over an hour)
 	CGSPEC_PROFILE=long $(PY) -m pytest -q runner/tests/properties
 	$(CGSPEC) fuzz $(IMPLS) --profile long
 
@@ -197,10 +197,13 @@ test-report: venv report-deps ## cgspec report opened in headless Chromium (scre
 # `make mutation`: cosmic-ray mutates impl-python's modules one change at a time (in a copy
 # under build/mutation/) and `python -m cgspec.mutation check` runs the vectors on each
 # mutant; prints the share killed and every survivor (MUTATION_MODULES to choose).
-# `make bench-fuzz`: protocol round-trip cost per call for each implementation and
-# differential examples per second, each as a ratio to a baseline measured in the same run.
+# `make bench`: runner checks/s against each driver's own streaming rate, the whole suite's
+# wall time, fuzz examples/s against hypothesis alone and the drivers, and fuzzing over 1 and
+# 2 workers and a LocalCluster: every figure a ratio to a baseline from the same run
+# (BENCH_BEFORE=REV also times that revision's runner; see runner/cgspec/bench.py).
 MUTATION_MODULES ?= clip.py
-.PHONY: mutation bench-fuzz
+BENCH_BEFORE ?=
+.PHONY: mutation bench bench-fuzz
 
 # cosmic-ray and its pins, in the same venv.
 $(VENV)/.mutation: requirements-mutation.txt | venv
@@ -210,5 +213,7 @@ $(VENV)/.mutation: requirements-mutation.txt | venv
 mutation: venv $(VENV)/.mutation ## cosmic-ray mutants of impl-python scored by the vectors (MUTATION_MODULES)
 	$(PY) -m cgspec.mutation $(foreach m,$(MUTATION_MODULES),--module $(m)) --json build/mutation/results.json
 
-bench-fuzz: venv build ## protocol round-trip cost and fuzz examples per second, as ratios to baselines
-	$(PY) -m cgspec.bench
+bench: venv build ## speed of run and fuzz as ratios to baselines measured in the same run
+	$(PY) -m cgspec.bench $(if $(BENCH_BEFORE),--before $(BENCH_BEFORE))
+
+bench-fuzz: bench ## the old name of make bench

@@ -22,7 +22,6 @@ from .catalogue import catalogue
 from .impls import available_references, parse_impl
 from .report import RunReport, write_json, write_junit, write_text
 from .run import Implementation, Settings, hello_only, run_implementation
-from .validate import validate_files
 
 
 def _impls(specs: list[str]) -> list[Implementation]:
@@ -37,14 +36,15 @@ def _select(cases, op_globs: list[str]):
 
 def cmd_run(a: argparse.Namespace) -> int:
     files = case_files(a.cases)
-    cases = _select(load_cases(files), a.op)
+    digest = vector_set_hash(files)
+    cases = _select(load_cases(files, digest), a.op)
     if not cases:
         print("no cases selected", file=sys.stderr)
         return 2
     impls = _impls(a.impl)
     settings = Settings(level=a.level, timeout=a.timeout, start_timeout=max(a.timeout, a.start_timeout),
-                        window=a.window)
-    rep = RunReport([], a.level, vector_set_hash(files), [display_path(f) for f in files])
+                        window=a.window, max_failed_sessions=a.max_failed_sessions)
+    rep = RunReport([], a.level, digest, [display_path(f) for f in files])
     err = Console(stderr=True)
     show_progress = err.is_terminal and not a.quiet
     with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
@@ -97,6 +97,8 @@ def cmd_list(a: argparse.Namespace) -> int:
 
 
 def cmd_validate(a: argparse.Namespace) -> int:
+    from .validate import validate_files   # jsonschema: imported only for this command
+
     files = case_files(a.cases)
     problems, n = validate_files(files)
     for p in problems:
@@ -109,51 +111,86 @@ def cmd_validate(a: argparse.Namespace) -> int:
 
 
 def cmd_fuzz(a: argparse.Namespace) -> int:
-    from .client import Client
-    from .fuzz import PROFILES, fuzz_op, write_regression
+    import os
+
+    from .fuzz import PROFILES, merge, run_shards, shards_for, write_regression
 
     cat = catalogue()
     ops = [o for o in sorted(cat.ops) if not a.op or any(fnmatch.fnmatchcase(o, g) for g in a.op)]
     if not ops:
         print("no ops selected", file=sys.stderr)
         return 2
-    impls = _impls(a.impl)
+    impl_specs = a.impl or [i.label for i in available_references()]
+    for spec in impl_specs:
+        parse_impl(spec)                 # a bad --impl fails here, not in a worker
     examples = a.examples or PROFILES[a.profile]
-    settings = Settings(level=a.level, timeout=a.timeout, start_timeout=max(a.timeout, 10.0))
-    clients = [Client(i, settings) for i in impls]
+    workers = a.workers if a.workers is not None else (os.cpu_count() or 1)
+    shards = shards_for(ops, impl_specs, examples, a.seed, a.level, a.timeout, a.seconds, a.seed_ranges)
+    workers = min(workers, len(shards))
     console = Console()
+    budget = f" · {a.seconds:g} s budget" if a.seconds else ""
+    where = f"Dask {a.scheduler}" if a.scheduler else f"{workers} worker process{'es' if workers > 1 else ''}"
     console.print(f"cgspec fuzz · profile {a.profile} · {examples} examples per op (+{max(examples // 4, 20)} "
-                  f"non-finite) · seed {a.seed} · level {a.level} · {', '.join(i.label for i in impls)}")
+                  f"non-finite) · seed {a.seed}{budget} · level {a.level} · {', '.join(impl_specs)} · "
+                  f"{len(shards)} shards on {where}")
+    started = time.monotonic()
+    with Progress(TextColumn("{task.description}"), TextColumn("{task.completed:>9,.0f} examples"),
+                  TextColumn("{task.fields[rate]:>7,.0f}/s"), TextColumn("{task.fields[problems]} problems"),
+                  TextColumn("{task.fields[shards]}"), TimeElapsedColumn(), console=console, transient=True,
+                  disable=not console.is_terminal) as progress:
+        task = progress.add_task("fuzz", total=None, rate=0.0, problems=0, shards=f"0/{len(shards)} shards")
+        done = {"shards": 0, "problems": 0}
+
+        def advance(n: int) -> None:
+            progress.update(task, advance=n,
+                            rate=progress.tasks[0].completed / max(time.monotonic() - started, 1e-9))
+
+        def finished(f) -> None:
+            done["shards"] += 1
+            done["problems"] += f.problem is not None
+            if workers > 1 or a.scheduler:
+                advance(f.examples)
+            progress.update(task, description=f.op, problems=done["problems"],
+                            shards=f"{done['shards']}/{len(shards)} shards")
+        results = merge(shards, run_shards(shards, workers, a.scheduler, finished, advance))
+    for f in results:
+        if f.problem:
+            f.written = write_regression(f, f.seeds[-1]) if a.write else "not written (--no-write)"
+    print_fuzz_report(console, results, time.monotonic() - started, len(impl_specs))
+    return 1 if any(f.problem for f in results) else 0
+
+
+def print_fuzz_report(console: Console, results, wall: float, n_impls: int) -> None:
+    """The summary table, then each problem in full (its input and every answer, unwrapped)."""
     table = Table(title="differential fuzzing")
-    for col in ("op", "inputs", "examples", "compared", "results", "examples/s", "verdict"):
-        table.add_column(col)
-    found = 0
-    total_examples, total_seconds = 0, 0.0
-    try:
-        for op in ops:
-            for nonfinite in (False, True):
-                n = max(examples // 4, 20) if nonfinite else examples
-                f = fuzz_op(op, clients, n, a.seed, a.level, nonfinite)
-                total_examples += f.examples
-                total_seconds += f.seconds
-                verdict = "[green]agree[/]"
-                if f.problem:
-                    found += 1
-                    where = write_regression(f, a.seed) if a.write else "not written (--no-write)"
-                    verdict = f"[red]{f.problem}[/]\n  args {json.dumps(f.args)[:300]}\n  → {where}"
-                table.add_row(op, "non-finite" if nonfinite else "finite", str(f.examples), str(f.compared),
-                              str(f.results), f"{f.rate:.0f}", verdict)
-    finally:
-        for c in clients:
-            c.close()
+    for col in ("op", "inputs", "examples", "drawn", "compared", "results", "examples/s", "verdict"):
+        table.add_column(col, no_wrap=col != "verdict")
+    for f in results:
+        verdict = f"[red]problem {sum(1 for g in results[:results.index(f) + 1] if g.problem)}[/]" if f.problem \
+            else "[green]agree[/]"
+        table.add_row(f.op, "non-finite" if f.nonfinite else "finite", str(f.examples), str(f.drawn), str(f.compared),
+                      str(f.results), f"{f.rate:.0f}", verdict)
     console.print(table)
-    rate = total_examples / total_seconds if total_seconds else 0.0
-    console.print(f"{total_examples} differential examples in {total_seconds:.1f} s: "
-                  f"{rate:.0f} examples/s across {len(impls)} implementations; {found} problems")
-    return 1 if found else 0
+    problems = [f for f in results if f.problem]
+    for k, f in enumerate(problems, 1):
+        console.rule(f"problem {k}: {f.op} ({'non-finite' if f.nonfinite else 'finite'} inputs, seed {f.seeds[-1]})")
+        console.print(f.problem, markup=False, soft_wrap=True)
+        console.print("args:", markup=False)
+        console.print(json.dumps(f.args, indent=1), markup=False, soft_wrap=True)
+        for label, answer in f.answers.items():
+            console.print(f"{label} answers: {answer}", markup=False, soft_wrap=True)
+        console.print(f"→ {f.written}", markup=False, soft_wrap=True)
+    total = sum(f.examples for f in results)
+    console.print(f"{total} differential examples in {wall:.1f} s: {total / wall if wall else 0:.0f} examples/s "
+                  f"across {n_impls} implementations; {len(problems)} problems")
 
 
-def build_parser() -> argparse.ArgumentParser:
+CORE_COMMANDS = ("run", "list", "validate", "fuzz")
+
+
+def build_parser(argv: Optional[list[str]] = None) -> argparse.ArgumentParser:
+    """The parser; the grading commands are left out (and not imported, which saves start-up
+    time) when argv names a core command."""
     p = argparse.ArgumentParser(prog="cgspec", description="cgspec conformance runner")
     p.add_argument("--version", action="version", version=f"cgspec {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
@@ -175,7 +212,11 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--output", metavar="FILE", help="write the report here (text summary still on stdout)")
     r.add_argument("--max-failures", type=int, default=25, help="non-passing cases shown per implementation in text")
     r.add_argument("--start-timeout", type=float, default=10.0, help="seconds to wait for hello (default 10)")
-    r.add_argument("--window", type=int, default=64, help="calls in flight (default 64)")
+    r.add_argument("--window", type=int, default=256, help="calls in flight (default 256)")
+    r.add_argument("--max-failed-sessions", type=int, default=Settings.max_failed_sessions, metavar="N",
+                   help="give up on an implementation after N sessions in a row end in a crash, timeout or "
+                        "protocol error, each after fewer than 16 answers; the rest is reported not-run "
+                        f"(default {Settings.max_failed_sessions}; 0: never)")
     r.add_argument("--quiet", action="store_true", help="no progress bar; with --output, no text summary")
     r.set_defaults(func=cmd_run)
 
@@ -194,18 +235,30 @@ def build_parser() -> argparse.ArgumentParser:
     fz.add_argument("--seed", type=int, default=0, help="hypothesis seed (default 0)")
     fz.add_argument("--level", choices=("strict", "tolerant"), default="strict")
     fz.add_argument("--profile", choices=("ci", "long"), default="ci")
+    fz.add_argument("--seconds", type=float, default=0.0, metavar="N",
+                    help="a time budget: each op gets its share of N seconds, in rounds of the profile's "
+                         "examples with seeds SEED, SEED+1, ... (default: one round)")
+    fz.add_argument("--workers", type=int, default=None, metavar="N",
+                    help="worker processes to shard over (default: one per core; 1: in this process)")
+    fz.add_argument("--scheduler", metavar="ADDRESS",
+                    help="run the shards on the Dask cluster at ADDRESS (tcp://host:8786), or on a "
+                         "LocalCluster of N workers here with local:N (needs cgspec[dask])")
+    fz.add_argument("--seed-ranges", type=int, default=1, metavar="K",
+                    help="cut each op into K seed ranges (shards), each with 1/K of the examples")
     fz.add_argument("--no-write", dest="write", action="store_false",
                     help="do not write shrunk failures as regression vectors")
     fz.set_defaults(func=cmd_fuzz)
 
     # grading: grade, rubric, scaffold, report, autograder (spec/grading.md)
-    from .grade.commands import add_commands as add_grade_commands
-    add_grade_commands(sub)
+    if not (argv and argv[0] in CORE_COMMANDS):
+        from .grade.commands import add_commands as add_grade_commands
+        add_grade_commands(sub)
     return p
 
 
 def main(argv: Optional[list[str]] = None) -> int:
-    a = build_parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else argv
+    a = build_parser(argv).parse_args(argv)
     try:
         return a.func(a)
     except (FileNotFoundError, ValueError) as e:

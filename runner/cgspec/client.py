@@ -1,7 +1,7 @@
-"""A persistent, synchronous protocol client: one call at a time, restarted after a failure.
+"""A persistent protocol client, restarted after a failure: one call, or a batch pipelined.
 
-The runner pipelines whole vector files; fuzzing and properties ask one question at a
-time and need the answer before choosing the next, so they use this instead.
+The runner pipelines whole vector files; fuzzing and properties ask a question (or a batch
+of them) and need the answers before choosing the next, so they use this instead.
 """
 
 from __future__ import annotations
@@ -10,8 +10,11 @@ import time
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from .run import Implementation, Settings
-from .session import Diagnostics, Process, await_reply, greet
+import orjson
+
+from .cases import dumps
+from .impls import Implementation
+from .session import Diagnostics, Process, Settings, await_reply, start, stop
 
 
 @dataclass
@@ -33,6 +36,16 @@ class Answer:
         return self.kind
 
 
+@dataclass
+class Pending:
+    """Calls sent by Client.begin and not yet collected."""
+
+    op: str
+    args_list: list[Any]
+    first: int                          # the id of the first call
+    answers: Optional[list[Answer]]     # known without asking (the process did not start, op not listed)
+
+
 class Client:
     def __init__(self, impl: Implementation, settings: Settings = Settings()):
         self.impl = impl
@@ -48,14 +61,9 @@ class Client:
         if self.proc is not None:
             return None
         self.starts += 1
-        try:
-            self.proc = Process(self.impl.command, self.impl.cwd, self.impl.env, self.impl.preexec_fn)
-        except OSError as e:
-            return Answer("crash", note=f"could not start: {e}")
         diag = Diagnostics()
-        hello, failure = greet(self.proc, self.s.start_timeout, diag)
+        self.proc, hello, failure = start(self.impl, self.s, self.s.start_timeout, diag)
         if failure is not None:
-            self.close()
             return Answer(failure[0], note=failure[1], diagnostics=diag.render())
         self.hello = hello
         self.ops = {o for o in hello["ops"] if isinstance(o, str)}
@@ -64,28 +72,48 @@ class Client:
     def supports(self, op: str) -> bool:
         return self._ensure() is None and op in self.ops
 
-    def call(self, op: str, args: dict[str, Any]) -> Answer:
+    def call(self, op: str, args: Any) -> Answer:
+        """One call; `args` is the args object, or its JSON text as bytes (sent as written)."""
+        return self.call_many(op, [args])[0]
+
+    def call_many(self, op: str, args_list: list[Any]) -> list[Answer]:
+        """Calls of one op, pipelined: all sent in one write, answered in order. After a failure
+        the process is restarted for the calls after the failing one."""
+        return self.end(self.begin(op, args_list))
+
+    def begin(self, op: str, args_list: list[Any]) -> "Pending":
+        """Send the calls and return at once, so that several implementations work on one batch
+        at the same time; `end` collects the answers."""
         failed = self._ensure()
+        if failed is None and op not in self.ops:
+            failed = Answer("unsupported", note="op not listed in hello")
         if failed is not None:
-            return failed
-        if op not in self.ops:
-            return Answer("unsupported", note="op not listed in hello")
-        cid = self.next_id
-        self.next_id += 1
-        self.calls += 1
-        self.proc.send({"type": "call", "id": cid, "op": op, "args": args})
-        diag = Diagnostics()
-        reply, failure = await_reply(self.proc, cid, time.monotonic() + self.s.timeout, diag)
-        if failure is not None:
-            self.close()
-            return Answer(failure[0], note=failure[1], diagnostics=diag.render())
-        kind = reply["type"]
-        if kind == "result":
-            return Answer("result", value=reply["value"], diagnostics=diag.render())
-        if kind == "error":
-            return Answer("error", code=reply["code"], detail=reply.get("detail"),
-                          note=reply.get("message", ""), diagnostics=diag.render())
-        return Answer("unsupported", diagnostics=diag.render())
+            return Pending(op, args_list, -1, [failed] * len(args_list))
+        first = self.next_id
+        op_json = orjson.dumps(op)
+        lines = [b'{"type":"call","id":%d,"op":%s,"args":%s}\n'
+                 % (first + k, op_json, args if isinstance(args, bytes) else dumps(args))
+                 for k, args in enumerate(args_list)]
+        self.next_id += len(args_list)
+        self.calls += len(args_list)
+        self.proc.send_lines(lines)
+        return Pending(op, args_list, first, None)
+
+    def end(self, pending: "Pending") -> list[Answer]:
+        if pending.answers is not None:
+            return pending.answers
+        out: list[Answer] = []
+        for k in range(len(pending.args_list)):
+            diag = Diagnostics()
+            reply, failure = await_reply(self.proc, pending.first + k, time.monotonic() + self.s.timeout, diag)
+            if failure is not None:
+                self.proc.kill()
+                self.proc = None
+                out.append(Answer(failure[0], note=failure[1], diagnostics=diag.render()))
+                rest = pending.args_list[k + 1:]
+                return out + (self.call_many(pending.op, rest) if rest else [])
+            out.append(_answer(reply, diag))
+        return out
 
     def value(self, op: str, args: dict[str, Any]) -> Any:
         """The result value, or None for an error reply; any other answer is an AssertionError
@@ -96,10 +124,7 @@ class Client:
 
     def close(self) -> None:
         if self.proc is not None:
-            self.proc.send({"type": "bye"})
-            self.proc.close_stdin()
-            self.proc.wait_exit(0.5)
-            self.proc.kill()
+            stop(self.proc, 0.5)
             self.proc = None
 
     def __enter__(self) -> "Client":
@@ -107,3 +132,14 @@ class Client:
 
     def __exit__(self, *exc: Any) -> None:
         self.close()
+
+
+def _answer(reply: dict[str, Any], diag: Diagnostics) -> Answer:
+    diagnostics = diag.render() if diag.lines or diag.dropped else []
+    kind = reply["type"]
+    if kind == "result":
+        return Answer("result", value=reply["value"], diagnostics=diagnostics)
+    if kind == "error":
+        return Answer("error", code=reply["code"], detail=reply.get("detail"),
+                      note=reply.get("message", ""), diagnostics=diagnostics)
+    return Answer("unsupported", diagnostics=diagnostics)
