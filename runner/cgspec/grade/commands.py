@@ -25,11 +25,20 @@ ALL_FORMATS = {"gradescope": "gradescope.json", "prairielearn": "prairielearn.js
 
 
 def reference_python_command() -> list[str]:
-    """The Python reference, runnable by the sandbox user: the venv's interpreter may live where
-    that user cannot go (pyenv under /root), and cgref needs nothing but the standard library."""
-    from ..paths import ROOT
+    """The Python reference's command inside a sandbox: a Python the sandbox user can run (the
+    venv's may live where that user cannot go, e.g. pyenv under /root) on the sandbox's lib
+    folder, which holds the copy of cgref that `reference_provides` asks for (cgref needs
+    nothing but the standard library)."""
     from .sandbox import python_for_sandbox
-    return ["/usr/bin/env", f"PYTHONPATH={ROOT / 'impl-python'}", python_for_sandbox(), "-m", "cgref.driver"]
+    return [python_for_sandbox(), "-m", "cgref.driver"]
+
+
+def reference_provides(name: str) -> list[Path]:
+    """What a reference needs copied into the sandbox: the checkout may be in a folder the
+    sandbox's user cannot enter (a clone under /root), and with namespaces it is not in view."""
+    from ..impls import BUILT
+    from ..paths import ROOT
+    return [ROOT / "impl-python" / "cgref"] if name == "python" else [BUILT[name]]
 
 
 def _select(cases, globs):
@@ -51,7 +60,7 @@ def _write(text: str, output: Optional[str], fmt: str) -> Optional[Path]:
 def _limits(a: argparse.Namespace) -> Limits:
     return Limits(timeout=a.timeout, start_timeout=a.start_timeout, run_timeout=a.run_timeout,
                   build_timeout=a.build_timeout, memory_mb=a.memory, cpu_seconds=a.cpu, processes=a.processes,
-                  file_size_mb=a.file_size, output_mb=a.output_limit)
+                  file_size_mb=a.file_size, output_mb=a.output_limit, disk_mb=a.disk)
 
 
 def cmd_grade(a: argparse.Namespace) -> int:
@@ -60,10 +69,16 @@ def cmd_grade(a: argparse.Namespace) -> int:
         print("cgspec grade: give exactly one --impl (LABEL=COMMAND, or python/cpp/rust)", file=sys.stderr)
         return 2
     spec = a.impl[0]
+    provide = [Path(p) for p in a.provide]
     if "=" in spec:
         label, command = spec.split("=", 1)
     elif spec == "python" and not a.no_sandbox:
         label, command = "python", reference_python_command()
+        provide += reference_provides("python")
+    elif spec in ("cpp", "rust") and not a.no_sandbox:
+        parse_impl(spec)                        # says so when it is not built
+        label, command = spec, '"$CGSPEC_LIB/cgref-driver"'
+        provide += reference_provides(spec)
     else:
         impl = parse_impl(spec)
         label, command = impl.label, impl.command
@@ -88,7 +103,9 @@ def cmd_grade(a: argparse.Namespace) -> int:
     if a.op:   # --op narrows the rubric too: items of other ops are not this run's business
         rubric.items = [i for i in rubric.items if any(fnmatch.fnmatchcase(i.op, g) for g in a.op)]
     opts = GradeOptions(limits=_limits(a), build=a.build, sandbox=not a.no_sandbox, allow_network=a.allow_network,
-                        in_place=a.in_place, seed=a.seed, window=a.window, keep_workdir=a.keep_workdir)
+                        in_place=a.in_place, seed=a.seed, window=a.window, keep_workdir=a.keep_workdir,
+                        provide=tuple(provide), insecure=a.insecure_same_user,
+                        require_network_isolation=a.require_network_isolation)
     if a.batch:
         from .batch import grade_batch
         if not a.submission:
@@ -199,15 +216,27 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     s = g.add_argument_group("sandbox")
     s.add_argument("--timeout", type=float, default=5.0, help="per-call timeout, s (default 5)")
     s.add_argument("--start-timeout", type=float, default=10.0, help="hello timeout, s (default 10)")
-    s.add_argument("--run-timeout", type=float, default=600.0, help="whole-run timeout, s (default 600)")
-    s.add_argument("--build-timeout", type=float, default=600.0, help="build timeout, s (default 600)")
+    s.add_argument("--run-timeout", type=float, default=300.0, help="whole-run timeout, s (default 300)")
+    s.add_argument("--build-timeout", type=float, default=180.0, help="build timeout, s (default 180)")
     s.add_argument("--memory", type=int, default=2048, help="address-space limit, MiB (default 2048)")
     s.add_argument("--cpu", type=int, default=300, help="CPU limit per process, s (default 300)")
     s.add_argument("--processes", type=int, default=64, help="process and thread limit (default 64)")
     s.add_argument("--file-size", type=int, default=64, help="largest file the program may write, MiB (default 64)")
     s.add_argument("--output-limit", type=float, default=16.0, help="stdout+stderr cap, MiB (default 16)")
     s.add_argument("--allow-network", action="store_true",
-                   help="run even where no network namespace can be made (the program then has the network)")
+                   help="do not isolate the program's network (trusted programs only; the report says so)")
+    s.add_argument("--require-network-isolation", action="store_true",
+                   help="refuse to grade where no network namespace can be made (default: grade, and say "
+                        "'network NOT isolated' in the report)")
+    s.add_argument("--insecure-same-user", action="store_true",
+                   help="grade even where the program could read the vectors (no namespaces and no uid to "
+                        "switch to, or the grader's files readable by others); the report says "
+                        "'answers readable by the program'")
+    s.add_argument("--provide", action="append", default=[], metavar="PATH",
+                   help="a file or folder the program may use, copied read-only into the sandbox "
+                        "($CGSPEC_LIB, also on PYTHONPATH); repeatable")
+    s.add_argument("--disk", type=int, default=1024,
+                   help="disk cap for everything the program writes, MiB (default 1024)")
     s.add_argument("--no-sandbox", action="store_true", help="run the program as is (trusted code only)")
     s.add_argument("--in-place", action="store_true", help="run in the submission folder itself, not a private copy")
     s.add_argument("--keep-workdir", action="store_true", help="keep the private working copy (debugging)")

@@ -139,11 +139,11 @@ def main(argv: list[str] | None = None) -> int:
     broken = out / "broken"
     broken.mkdir(exist_ok=True)
     (broken / "broken.py").write_text(BROKEN)
-    from .commands import reference_python_command
-    py = reference_python_command()
-    command = f"{py[0]} {py[1]} {py[2]} broken.py"
+    from .commands import reference_provides, reference_python_command
+    command = f"{reference_python_command()[0]} broken.py"       # broken.py imports the reference
     folder = out / "grade-broken"
-    r = cgspec("grade", str(broken), "--impl", f"broken={command}", "--all-formats", str(folder),
+    r = cgspec("grade", str(broken), "--impl", f"broken={command}", "--provide", str(reference_provides("python")[0]),
+               "--all-formats", str(folder),
                "--output", str(folder / "gradescope.json"), "--quiet")
     check(r.returncode == 0, f"grade the broken program (exit {r.returncode}) {r.stderr[-300:]}")
     f = load(folder)

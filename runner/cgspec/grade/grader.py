@@ -31,6 +31,21 @@ class GradeOptions:
     seed: Optional[int] = None              # shuffles the order the vectors are sent in
     window: int = 64
     keep_workdir: bool = False
+    provide: tuple[Path, ...] = ()          # files the program may use, copied into the sandbox
+    insecure: bool = False                  # --insecure-same-user
+    require_network_isolation: bool = False
+
+
+def protected_paths(files: Sequence[Path], rubric: Rubric) -> list[Path]:
+    """What must be out of the program's reach: the vectors, the rubric, the runner and the
+    references (the runner's oracles and the references compute the answers)."""
+    from .. import __file__ as runner_init
+    from ..paths import ROOT
+    out = [Path(f) for f in files]
+    if rubric.source and Path(rubric.source).is_file():
+        out.append(Path(rubric.source))
+    out += [Path(runner_init).parent, Path(runner_init).parent / "oracle", ROOT / "impl-python" / "cgref", ROOT / "cases"]
+    return [p for p in out if p.exists()]
 
 
 def command_text(command: Union[str, Sequence[str]]) -> str:
@@ -66,11 +81,18 @@ def grade_submission(label: str, command: Union[str, Sequence[str]], submission:
     sandbox: Optional[Sandbox] = None
     try:
         try:
-            sandbox = Sandbox.create(submission, opts.limits, opts.allow_network, opts.sandbox, opts.in_place)
+            sandbox = Sandbox.create(submission, opts.limits, opts.allow_network, opts.sandbox, opts.in_place,
+                                     protected=protected_paths(files, rubric), provide=opts.provide,
+                                     insecure=opts.insecure,
+                                     require_network_isolation=opts.require_network_isolation)
         except (SandboxError, OSError) as e:
             g.could_not_run = f"the grader's sandbox could not be set up: {e}"
+            g.provenance["sandbox"] = f"refused: {e}"
+            g.provenance["sandbox_layers"] = []
             return finish({})
         g.sandbox = sandbox.describe()
+        g.provenance["sandbox"] = sandbox.summary()
+        g.provenance["sandbox_layers"] = sandbox.layer_list()
         if opts.build:
             b = sandbox.build(opts.build, opts.limits.build_timeout)
             g.build = b.as_dict()
@@ -87,6 +109,7 @@ def grade_submission(label: str, command: Union[str, Sequence[str]], submission:
         impl = sandbox.implementation(label, command)
         run = run_implementation(impl, order, settings, progress)
         g.run = run
+        sandbox.name_signals(run.results)
         results = {r.case.id: r for r in run.results}
         cut = [r for r in run.results if "output cap:" in r.note]
         if cut:
@@ -108,7 +131,10 @@ def grade_submission(label: str, command: Union[str, Sequence[str]], submission:
         return finish({})
     finally:
         if sandbox is not None:
+            # every process of the sandbox is gone before any report is written
             sandbox.close(keep=opts.keep_workdir)
+            g.sandbox = sandbox.describe()
+            g.notes.extend(n for n in sandbox.notes if n.startswith("disk cap"))
 
 
 def _may_show(rubric: Rubric, r: CaseResult) -> bool:

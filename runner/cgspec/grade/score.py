@@ -108,7 +108,8 @@ def provenance(vectors_sha256: str, case_files: list[str], rubric: Rubric, seed:
             "protocol": cat.protocol, "vectors_sha256": vectors_sha256, "case_files": case_files,
             "seed": seed, "level": level, "rubric": rubric.source, "rubric_sha256": rubric.sha256,
             "python": platform.python_version(),
-            "started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
+            "started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+            "sandbox": "not set up", "sandbox_layers": []}
 
 
 def score_items(rubric: Rubric, by_item: dict[int, list[CaseResult]]) -> tuple[list[ItemScore], list[str]]:

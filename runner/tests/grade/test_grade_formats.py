@@ -62,7 +62,10 @@ def broken_submission(tmp_path: Path) -> tuple[Path, str]:
     sub.mkdir()
     (sub / "broken.py").write_text(BROKEN)
     py = commands.reference_python_command()
-    return sub, f"{py[0]} {py[1]} {py[2]} broken.py"
+    return sub, f"{py[0]} broken.py"
+
+
+CGREF = tuple(commands.reference_provides("python"))     # broken.py imports the reference
 
 
 def clip_grade(tmp_path, rubric_text=RUBRIC, **opts):
@@ -71,7 +74,7 @@ def clip_grade(tmp_path, rubric_text=RUBRIC, **opts):
     sub, command = broken_submission(tmp_path)
     files = case_files(CLIP)
     return grade_submission("broken", command, sub, load_cases(files), files, load_rubric(rpath),
-                            GradeOptions(**opts))
+                            GradeOptions(provide=CGREF, **opts))
 
 
 # --- rubrics ------------------------------------------------------------------------------
@@ -247,10 +250,11 @@ def test_could_not_run_gives_a_visible_zero_point_test_with_the_reason(tmp_path,
 
 
 def test_a_sandbox_refusal_still_writes_a_report(tmp_path, monkeypatch):
-    import cgspec.grade.sandbox as sandbox
-    monkeypatch.setattr(sandbox, "network_namespace_available", lambda: (False, "no namespaces here (test)"))
+    # no namespaces and no uid to switch to: the answers would be readable, so the grader refuses
+    monkeypatch.setenv("CGSPEC_SANDBOX_DENY", "namespaces,uid")
     g = _grade_command(tmp_path, "python3 crash.py")
-    assert not g.gradable and "--allow-network" in g.could_not_run
+    assert not g.gradable and "--insecure-same-user" in g.could_not_run
+    assert "answers readable by the program" in g.could_not_run
     assert gradescope(g)["tests"][0]["name"].startswith("could not run")
 
 
@@ -261,7 +265,8 @@ def test_cgspec_grade_writes_gradescope_results_inside_gradescope(tmp_path, monk
     target.parent.mkdir(parents=True)
     monkeypatch.setattr(commands, "GRADESCOPE_RESULTS", target)
     sub, command = broken_submission(tmp_path)
-    rc = cgspec_main(["grade", str(sub), "--impl", f"broken={command}", "--cases", str(CLIP[0]), "--quiet"])
+    rc = cgspec_main(["grade", str(sub), "--impl", f"broken={command}", "--provide", str(CGREF[0]),
+                      "--cases", str(CLIP[0]), "--quiet"])
     assert rc == 0
     doc = json.loads(target.read_text())
     assert doc["score"] == doc["extra_data"]["max_score"] > 0
@@ -276,7 +281,8 @@ def test_batch_grading_one_csv_row_per_submission_in_parallel(tmp_path):
     py = commands.reference_python_command()
     out = tmp_path / "grades.csv"
     t0 = time.monotonic()
-    rc = cgspec_main(["grade", str(root), "--batch", "--jobs", "3", "--impl", f"s={py[0]} {py[1]} {py[2]} broken.py",
+    rc = cgspec_main(["grade", str(root), "--batch", "--jobs", "3", "--impl", f"s={py[0]} broken.py",
+                      "--provide", str(CGREF[0]),
                       "--build", "sleep 2", "--cases", str(CLIP[1]), "--format", "csv", "--output", str(out),
                       "--reports", str(tmp_path / "reports"), "--report-format", "gradescope", "--quiet"])
     took = time.monotonic() - t0

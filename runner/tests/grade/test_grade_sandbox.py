@@ -38,9 +38,10 @@ def test_fork_bomb_hits_the_process_limit_and_is_cleaned_up(submission, outcode_
         assert got is not None, res.results[0].note
         assert "EAGAIN" in got["fork_errors"], got          # fork failed with EAGAIN: RLIMIT_NPROC held
         assert got["forks"] < 20, got                       # and well before the fake's own safety net (400)
-        # the session killed the process group; the bomb's setsid() children escaped it ...
-        escaped = processes_of(uid)
-        assert escaped, "expected bomb processes outside the killed process group"
+        if not sb.namespaces:
+            # the session killed the process group; the bomb's setsid() children escaped it ...
+            escaped = processes_of(uid)
+            assert escaped, "expected bomb processes outside the killed process group"
     finally:
         sb.close()
     # ... and closing the sandbox killed every process of the sandbox's uid
@@ -108,6 +109,7 @@ def test_cpu_limit_kills_a_spinner(submission, outcode_cases):
         t0 = time.monotonic()
         res = run_fake(sb, "spin", cases, settings=Settings(timeout=20.0, start_timeout=10.0))
         took = time.monotonic() - t0
+        sb.name_signals(res.results)
     r = res.results[0]
     assert r.outcome == "crash" and "SIGXCPU" in r.note, r.note
     assert took < 10
@@ -135,7 +137,8 @@ def test_network_connection_fails_inside_the_sandbox(submission, outcode_cases):
         with Sandbox.create(submission(), Limits()) as sb:       # no --allow-network: a namespace or a refusal
             assert sb.netns
             got = run_fake(sb, "connect", cases, param=str(port)).results[0].got
-        assert got == {"connected": False, "errno": "ENETUNREACH"}
+        # bubblewrap's namespace has its own loopback up (refused); unshare's has it down (unreachable)
+        assert got == {"connected": False, "errno": "ECONNREFUSED" if sb.namespaces else "ENETUNREACH"}
         with pytest.raises(socket.timeout):
             srv.accept()                                         # nothing reached the listener
         # control: the same fake, the same listener, no namespace
@@ -150,14 +153,14 @@ def test_network_connection_fails_inside_the_sandbox(submission, outcode_cases):
         srv.close()
 
 
-def test_without_a_namespace_the_sandbox_refuses_unless_allowed(monkeypatch, submission):
-    import cgspec.grade.sandbox as sandbox
-    monkeypatch.setattr(sandbox, "network_namespace_available", lambda: (False, "unshare failed (test)"))
-    with pytest.raises(SandboxError, match="--allow-network"):
-        Sandbox.create(submission(), Limits())
-    with Sandbox.create(submission(), Limits(), allow_network=True) as sb:
+def test_without_a_network_namespace_the_report_says_so_or_the_grader_refuses(monkeypatch, submission):
+    monkeypatch.setenv("CGSPEC_SANDBOX_DENY", "namespaces")
+    with pytest.raises(SandboxError, match="--require-network-isolation"):
+        Sandbox.create(submission(), Limits(), require_network_isolation=True, insecure=True)
+    with Sandbox.create(submission(), Limits(), insecure=True) as sb:
         assert not sb.netns
-        assert any("NOT isolated" in n for n in sb.describe()["notes"])
+        assert any("network NOT isolated" in n for n in sb.describe()["notes"])
+        assert "network NOT isolated" in sb.summary()
 
 
 @needs_root
@@ -173,15 +176,16 @@ def test_unprivileged_user_clean_environment_private_folder(submission, outcode_
         workdir = str(sb.workdir)
     assert got["uid"] == got["euid"] == got["gid"] != 0 and got["groups"] == []
     assert got["uid"] not in (0, 65534)                      # a dedicated uid, not root nor nobody
-    assert got["secret"] == "EACCES" and got["root_home"] == "EACCES"
+    # out of view (mount namespace) or unreadable (uid)
+    assert got["secret"] in ("ENOENT", "EACCES") and got["root_home"] in (None, "EACCES")
     assert got["cwd"] == workdir and workdir != str(sub)      # a private copy of the submission ...
     assert {"hostile.py", "notes.txt"} <= set(got["cwd_files"])
     assert got["write_cwd"] == "ok" and not (sub / "written-here").exists()   # ... the original untouched
     assert "CGSPEC_TEST_SECRET" not in got["env"]
-    assert set(got["env"]) == {"PATH", "HOME", "TMPDIR", "LANG", "LC_ALL", "CGSPEC_SANDBOX"}
+    assert set(got["env"]) - {"PWD"} == {"PATH", "HOME", "TMPDIR", "LANG", "LC_ALL", "CGSPEC_SANDBOX", "CGSPEC_LIB"}
     lim = got["limits"]
     assert lim["RLIMIT_AS"][0] == 1000 * 1024 * 1024 and lim["RLIMIT_CPU"][0] == 77
-    assert lim["RLIMIT_NPROC"][0] == 33 and lim["RLIMIT_FSIZE"][0] == 5 * 1024 * 1024
+    assert lim["RLIMIT_NPROC"][0] == 33 + 2 * sb.namespaces and lim["RLIMIT_FSIZE"][0] == 5 * 1024 * 1024
     assert lim["RLIMIT_CORE"] == [0, 0]                       # no core dumps
     assert got["interfaces"] == ["lo"]                        # the namespace has nothing but loopback
 
