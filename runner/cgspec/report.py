@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import platform
+import re
 import time
 import xml.etree.ElementTree as ET
 from collections import Counter
@@ -120,6 +121,37 @@ def failure_text(r: CaseResult) -> str:
     return "\n".join(lines)
 
 
+# XML 1.0 allows tab, newline, carriage return and U+0020.. (minus surrogates, U+FFFE, U+FFFF);
+# anything else a program prints (ESC, NUL, BEL, VT, FF) is written as a visible \\xNN escape.
+_XML_BAD = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f\ud800-\udfff\ufffe\uffff]")
+JUNIT_TESTCASE_CAP = 64 * 1024          # characters of one testcase's failure body or system-out
+JUNIT_FILE_CAP = 20 * 1000 * 1000       # the whole file, well under GitLab's 30 MB
+
+
+def xml_safe(text: str, cap: Optional[int] = None) -> str:
+    """`text` as XML 1.0 can hold it (control characters escaped), cut to `cap` characters."""
+    text = _XML_BAD.sub(lambda m: f"\\x{ord(m.group()):02x}" if ord(m.group()) < 0x100
+                        else f"\\u{ord(m.group()):04x}", text)
+    if cap is not None and len(text) > cap:
+        text = text[:cap] + f"\n… {len(text) - cap} more characters cut (size cap)"
+    return text
+
+
+def junit_tree_safe(root: ET.Element, file_cap: int = JUNIT_FILE_CAP) -> None:
+    """Make every attribute and text of the tree XML-safe and keep the file under `file_cap`:
+    each body at most JUNIT_TESTCASE_CAP, and less when there are many."""
+    bodies = [el for el in root.iter() if el.text and len(el.text) > 200]
+    fixed = sum(len(el.text or "") for el in root.iter()) - sum(len(el.text) for el in bodies)
+    per = JUNIT_TESTCASE_CAP
+    if bodies:
+        per = max(200, min(per, (file_cap // 2 - fixed) // len(bodies)))
+    for el in root.iter():
+        for k, v in el.attrib.items():
+            el.set(k, xml_safe(v, 2000))
+        if el.text:
+            el.text = xml_safe(el.text, per if el in bodies else 2000)
+
+
 def write_junit(rep: RunReport, out: TextIO) -> None:
     root = ET.Element("testsuites", name="cgspec", tests=str(len(rep.all_results())))
     for run in rep.runs:
@@ -141,6 +173,7 @@ def write_junit(rep: RunReport, out: TextIO) -> None:
                 ET.SubElement(tc, "skipped", message=r.note or "unsupported")
             if r.diagnostics:
                 ET.SubElement(tc, "system-out").text = "\n".join(r.diagnostics)
+    junit_tree_safe(root)
     ET.indent(root)
     out.write(ET.tostring(root, encoding="unicode", xml_declaration=True))
     out.write("\n")

@@ -14,12 +14,26 @@ from typing import Any, Optional, TextIO
 from rich.console import Console
 from rich.table import Table
 
-from ..report import record, short_reason
+from ..report import JUNIT_FILE_CAP, junit_tree_safe, record, short_reason, xml_safe
 from ..run import OUTCOMES, PASSING
 from .score import (BROKEN, COULD_NOT_RUN, Grade, ItemScore, case_text, could_not_run_text, fmt_points, item_text,
                     overall_text, spec_anchor)
 
 FORMATS = ("gradescope", "prairielearn", "junit", "json", "csv", "text")
+PRAIRIELEARN_CAP = 900_000          # bytes of results.json; PrairieLearn refuses more than 1 MB
+GRADESCOPE_TEST_CAP = 64 * 1024     # characters of one test's output
+TOP_OUTPUT_CAP = 32 * 1024          # characters of the top-level output
+
+
+def clean(value: Any, cap: Optional[int] = None) -> Any:
+    """Every string in `value` free of control characters (written as visible escapes), cut to cap."""
+    if isinstance(value, str):
+        return xml_safe(value, cap)
+    if isinstance(value, dict):
+        return {k: clean(v, cap) for k, v in value.items()}
+    if isinstance(value, list):
+        return [clean(v, cap) for v in value]
+    return value
 
 
 def _item_output(g: Grade, s: ItemScore, show: Optional[str] = None) -> str:
@@ -47,17 +61,24 @@ def gradescope(g: Grade) -> dict[str, Any]:
                       "max_score": 0.0, "status": "failed", "output": could_not_run_text(g),
                       "visibility": "visible", "tags": ["could-not-run"]})
     for n, s in enumerate(g.items, 1):
+        # a test is never more visible than the whole result (Gradescope lets a test's
+        # "visible" override a hidden top level)
+        vis = g.rubric.visibility_of(s.item)
         tests.append({"name": s.item.name, "number": str(n), "score": s.score, "max_score": s.max_score,
                       "status": "passed" if s.full else "failed", "output": _item_output(g, s),
-                      "visibility": s.item.visibility, "tags": _tags(s)})
+                      "output_format": "text", "visibility": vis, "tags": _tags(s)})
+    for t in tests:
+        t["output_format"] = "text"
+        t["output"] = xml_safe(t["output"], GRADESCOPE_TEST_CAP)
     doc: dict[str, Any] = {"score": g.score, "execution_time": int(math.ceil(g.seconds)),
-                           "output": overall_text(g), "tests": tests}
+                           "output": xml_safe(overall_text(g), TOP_OUTPUT_CAP), "output_format": "text",
+                           "test_output_format": "text", "tests": tests}
     if g.rubric.visibility:
         doc["visibility"] = g.rubric.visibility
-    if g.rubric.stdout_visibility:
-        doc["stdout_visibility"] = g.rubric.stdout_visibility
+    # the autograder's stdout carries the grader's log: hidden from students unless the rubric says
+    doc["stdout_visibility"] = g.rubric.stdout_visibility or "hidden"
     doc["extra_data"] = {"cgspec": g.provenance, "max_score": g.max_score, "gradable": g.gradable}
-    return doc
+    return clean(doc, GRADESCOPE_TEST_CAP)
 
 
 # --- PrairieLearn ------------------------------------------------------------------------
@@ -69,15 +90,24 @@ def prairielearn(g: Grade) -> dict[str, Any]:
     visibility but `visible`) shows its score only, never its vectors."""
     tests = []
     for s in g.items:
-        show = None if s.item.visibility == "visible" else "none"
+        show = None if g.rubric.shows_now(s.item) or s.item.show == "none" else "none"
         tests.append({"name": s.item.name, "description": f"{s.item.op} — {spec_anchor(s.item.op)}",
                       "points": s.score, "max_points": s.max_score,
                       "message": f"{s.passed} of {s.total} vectors passed",
                       "output": _item_output(g, s, show)})
     doc: dict[str, Any] = {"gradable": g.gradable, "score": round(g.fraction, 6) if g.gradable else 0.0,
-                           "message": g.summary_line(), "output": overall_text(g), "tests": tests}
+                           "message": g.summary_line(), "output": xml_safe(overall_text(g), TOP_OUTPUT_CAP),
+                           "tests": tests}
     if not g.gradable:
-        doc["format_errors"] = [f"{COULD_NOT_RUN}: {g.could_not_run}", could_not_run_text(g)]
+        doc["format_errors"] = [f"{COULD_NOT_RUN}: {g.could_not_run}", xml_safe(could_not_run_text(g), 64 * 1024)]
+    doc = clean(doc)
+    # under PrairieLearn's 1 MB: the tests share what the rest leaves, evenly
+    size = len(json.dumps(doc, ensure_ascii=False).encode())
+    if size > PRAIRIELEARN_CAP and tests:
+        rest = size - sum(len(t["output"].encode()) for t in doc["tests"])
+        per = max(500, (PRAIRIELEARN_CAP - rest) // len(tests) // 2)      # // 2: multi-byte characters
+        for t in doc["tests"]:
+            t["output"] = xml_safe(t["output"], per)
     return doc
 
 
@@ -113,7 +143,7 @@ def junit(g: Grade) -> str:
                 ET.SubElement(tc, "skipped", message=r.note or "unsupported")
                 continue
             tag = "failure" if r.outcome in ("fail", "error-mismatch") else "error"
-            if s.item.show == "none":
+            if not g.rubric.shows_now(s.item):
                 msg = "details hidden for this test"
                 body = f"spec: {spec_anchor(r.case.op)}\n{r.case.op}: {r.outcome}; details hidden for this test"
             else:
@@ -126,6 +156,7 @@ def junit(g: Grade) -> str:
             message = f"{r.outcome}: {msg}"[:500]
             el = ET.SubElement(tc, tag, message=message, type=r.outcome)
             el.text = f"{message}\n{body}"          # the message in the body as well
+    junit_tree_safe(root, JUNIT_FILE_CAP)
     ET.indent(root)
     return ET.tostring(root, encoding="unicode", xml_declaration=True) + "\n"
 
@@ -158,7 +189,8 @@ def as_json(g: Grade) -> dict[str, Any]:
 def csv_header(items: list[str]) -> list[str]:
     return (["submission", "label", "status", "score", "max_score", "percent", "reason"]
             + [f"item:{n}" for n in items] + list(OUTCOMES)
-            + ["seconds", "vectors_sha256", "runner_version", "catalogue_version", "seed"])
+            + ["seconds", "vectors_sha256", "runner_version", "catalogue_version", "seed", "rubric_sha256",
+               "python", "started", "sandbox"])
 
 
 def csv_row(g: Grade, items: list[str]) -> list[Any]:
@@ -170,7 +202,8 @@ def csv_row(g: Grade, items: list[str]) -> list[Any]:
             + [fmt_points(by_name[n].score) if n in by_name else "" for n in items]
             + [c[o] for o in OUTCOMES]
             + [f"{g.seconds:.2f}", p["vectors_sha256"], p["runner_version"], p["catalogue_version"],
-               "" if p["seed"] is None else p["seed"]])
+               "" if p["seed"] is None else p["seed"], p.get("rubric_sha256", ""), p["python"], p["started"],
+               p.get("sandbox", "")])
 
 
 def write_csv(grades: list[Grade], out: TextIO) -> None:
@@ -183,7 +216,7 @@ def write_csv(grades: list[Grade], out: TextIO) -> None:
     w = csv.writer(out, lineterminator="\n")
     w.writerow(csv_header(items))
     for g in grades:
-        w.writerow(csv_row(g, items))
+        w.writerow(clean(csv_row(g, items), 4000))
 
 
 # --- writing -----------------------------------------------------------------------------
@@ -204,7 +237,7 @@ def render(g: Grade, fmt: str) -> str:
     if fmt == "text":
         buf = io.StringIO()
         write_text(g, buf, color=False)
-        return buf.getvalue()
+        return xml_safe(buf.getvalue())
     raise ValueError(f"unknown format {fmt!r} (one of {', '.join(FORMATS)})")
 
 

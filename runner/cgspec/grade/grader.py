@@ -99,15 +99,34 @@ def grade_submission(label: str, command: Union[str, Sequence[str]], submission:
             if not b.ok:
                 g.could_not_run = f"the build failed: `{opts.build}`: {b.status}"
                 return finish({})
-        order = list(graded_cases)
+        # Two runs: the vectors whose tests students see now first, then the rest in a fresh
+        # process. Everything the program says on a visible test (its answers, messages and
+        # output) is then written before it has seen one hidden vector's args.
+        shown = {c.id for i, cs in by_item.items() if rubric.shows_now(rubric.items[i]) for c in cs}
+        phases = [[c for c in graded_cases if c.id in shown], [c for c in graded_cases if c.id not in shown]]
         if opts.seed is not None:
-            random.Random(opts.seed).shuffle(order)
-        settings = Settings(level=rubric.level, timeout=opts.limits.timeout,
-                            start_timeout=max(opts.limits.timeout, opts.limits.start_timeout), window=opts.window,
-                            run_timeout=opts.limits.run_timeout,
-                            output_limit=int(opts.limits.output_mb * 1024 * 1024) if opts.sandbox else None)
+            rng = random.Random(opts.seed)
+            for ph in phases:
+                rng.shuffle(ph)
+        deadline = time.monotonic() + opts.limits.run_timeout
         impl = sandbox.implementation(label, command)
-        run = run_implementation(impl, order, settings, progress)
+        run = None
+        for ph in phases:
+            if not ph:
+                continue
+            settings = Settings(level=rubric.level, timeout=opts.limits.timeout,
+                                start_timeout=max(opts.limits.timeout, opts.limits.start_timeout), window=opts.window,
+                                run_timeout=max(0.1, deadline - time.monotonic()),
+                                output_limit=int(opts.limits.output_mb * 1024 * 1024) if opts.sandbox else None)
+            part = run_implementation(impl, ph, settings, progress)
+            sandbox.reap()      # nothing of the first run lives on into the second
+            if run is None:
+                run = part
+            else:
+                run.results.extend(part.results)
+                run.starts += part.starts
+                run.run_timed_out |= part.run_timed_out
+        assert run is not None
         g.run = run
         sandbox.name_signals(run.results)
         results = {r.case.id: r for r in run.results}
@@ -117,12 +136,13 @@ def grade_submission(label: str, command: Union[str, Sequence[str]], submission:
                            f"{opts.limits.output_mb:g} MiB (e.g. at {cut[0].case.id})")
         if run.run_timed_out:
             n = sum("whole-run timeout" in r.note for r in run.results)
-            g.notes.append(f"whole-run timeout: the run was stopped after {opts.limits.run_timeout:g} s; "
+            g.notes.append(f"time limit reached (whole-run timeout): the run was stopped after "
+                           f"{opts.limits.run_timeout:g} s; "
                            f"{n} vectors were not answered in time")
         dead = detect_could_not_run(run.results)
         if dead is not None:
             g.could_not_run, first = dead
-            if first.diagnostics and _may_show(rubric, first):
+            if first.diagnostics and first.case.id in shown:
                 g.could_not_run_detail = first.diagnostics
         return finish(results)
     except Exception as e:  # the report is written whatever broke
@@ -135,11 +155,3 @@ def grade_submission(label: str, command: Union[str, Sequence[str]], submission:
             sandbox.close(keep=opts.keep_workdir)
             g.sandbox = sandbox.describe()
             g.notes.extend(n for n in sandbox.notes if n.startswith("disk cap"))
-
-
-def _may_show(rubric: Rubric, r: CaseResult) -> bool:
-    """The program's output of a case may be shown unless that case's item shows nothing."""
-    for item in rubric.items:
-        if item.selects(r.case):
-            return item.show != "none"
-    return False

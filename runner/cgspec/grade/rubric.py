@@ -26,6 +26,7 @@ from ..catalogue import Catalogue, catalogue
 from ..paths import SPEC
 
 VISIBILITIES = ("visible", "hidden", "after_due_date", "after_published")
+VISIBILITY_RANK = {"visible": 0, "after_due_date": 1, "after_published": 2, "hidden": 3}   # later shows less
 SHOWS = ("diff", "answer", "none")
 DEFAULT_POINTS = 10.0
 DEFAULT_MAX_FAILURES_SHOWN = 10
@@ -76,6 +77,14 @@ class Rubric:
     source: str = "default rubric (every op of the catalogue)"
     sha256: str = ""
     warnings: list[str] = field(default_factory=list)
+
+    def visibility_of(self, item: Item) -> str:
+        """The item's visibility under the rubric's own: never more visible than the whole result."""
+        return max(item.visibility, self.visibility or "visible", key=VISIBILITY_RANK.__getitem__)
+
+    def shows_now(self, item: Item) -> bool:
+        """Does a student see this item's failing vectors as soon as it is graded?"""
+        return self.visibility_of(item) == "visible" and item.show != "none"
 
     def assign(self, cases: list[Case]) -> tuple[dict[int, list[Case]], list[Case]]:
         """Each case to the first item selecting it: ({item index: cases}, cases no item selects)."""

@@ -169,8 +169,9 @@ def diff_line(d: Diff) -> str:
     return f"    {d.path or '(value)'}: expected {compact(d.want, 120)}, got {compact(d.got, 120)} [{d.comparator}{ulps}] {d.reason}"
 
 
-def case_text(r: CaseResult, show: str) -> list[str]:
-    """One failing case at the detail `show` allows (never the expected value below diff)."""
+def case_text(r: CaseResult, show: str, output: bool = True) -> list[str]:
+    """One failing case at the detail `show` allows (never the expected value below diff); the
+    program's own output only if `output` (see Grade.output_shown)."""
     if show == "none":
         return []
     lines = [f"- {r.case.id}: {r.outcome}"]
@@ -197,14 +198,14 @@ def case_text(r: CaseResult, show: str) -> list[str]:
             lines.append(f"    your program answered: {compact(r.got)}")
         if r.outcome in BROKEN and r.note:
             lines.append(f"    note: {r.note}")
-    for d in r.diagnostics[:8]:
+    for d in r.diagnostics[:8] if output else ():
         lines.append(f"    | {d[:300]}")
-    if len(r.diagnostics) > 8:
+    if output and len(r.diagnostics) > 8:
         lines.append(f"    | … {len(r.diagnostics) - 8} more lines of your program's output")
     return lines
 
 
-def item_text(s: ItemScore, max_shown: int) -> str:
+def item_text(s: ItemScore, max_shown: int, output: bool = True) -> str:
     """The explanation of one rubric item: the score, the counts, the failing cases."""
     op = s.item.op
     spec = spec_anchor(op)
@@ -228,7 +229,7 @@ def item_text(s: ItemScore, max_shown: int) -> str:
             lines.append("Failing vectors" + (" (your answers only; the expected values are hidden):"
                                               if s.item.show == "answer" else ":"))
             for r in bad[:max_shown]:
-                lines.extend(case_text(r, s.item.show))
+                lines.extend(case_text(r, s.item.show, output))
             if len(bad) > max_shown:
                 lines.append(f"… and {len(bad) - max_shown} more failing vectors.")
     return "\n".join(lines)
@@ -261,11 +262,11 @@ def overall_text(g: Grade) -> str:
     if c:
         lines.append("Vectors: " + ", ".join(f"{c[o]} {o}" for o in OUTCOMES if c[o]))
     lines.append(f"cgspec {p['runner_version']} · catalogue {p['catalogue_version']} · level {p['level']} · "
-                 f"vectors sha256 {p['vectors_sha256'][:16]} · seed {p['seed'] if p['seed'] is not None else 'none'}")
+                 f"seed {p['seed'] if p['seed'] is not None else 'none'} · Python {p['python']} · started {p['started']}")
+    lines.append(f"Vectors sha256 {p['vectors_sha256']} · rubric sha256 {p.get('rubric_sha256') or 'none'}")
+    lines.append(f"Sandbox: {p.get('sandbox', 'not set up')}")
     if g.build:
         lines.append(f"Build: `{g.build['command']}`: {g.build['status']} in {g.build['seconds']:.1f} s")
-    if g.sandbox and g.sandbox.get("enabled"):
-        lines.append(f"Sandbox: network {g.sandbox['network']}; user {g.sandbox['user']}")
     for n in g.notes:
         lines.append(f"Note: {n}")
     return "\n".join(lines)

@@ -1,0 +1,319 @@
+"""Hostile submissions (runner/tests/grade/hostile/) graded in every mode the grader runs in
+(hostile_modes.py): each test shows the attack fails, or that the run is refused or marked as
+spec/grading.md#attacks says — never silently graded. Where cheap, a control run without the
+sandbox shows the same attack works then, so a protection that did nothing would fail the test.
+Attacks that would harm the machine without a sandbox (kill, daemon, fill) have no control.
+"""
+
+from __future__ import annotations
+
+import glob
+import json
+import os
+import re
+import shutil
+import socket
+import time
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from cgspec.paths import CASES
+from hostile_modes import MODES, grade, unprivileged_install, workspace
+
+HERE = Path(__file__).parent / "hostile"
+ATTACK = f"python3 attack.py"
+OUTCODE = CASES / "clip" / "outcode.json"
+
+
+@pytest.fixture(scope="session")
+def install():
+    inst, why = unprivileged_install()
+    yield inst, why
+    if inst is not None:
+        shutil.rmtree(inst.base, ignore_errors=True)
+
+
+@pytest.fixture
+def ws(tmp_path, install, request):
+    """A workspace for one run in the test's mode: the attack, a copy of the vectors, a rubric."""
+    mode = request.param if hasattr(request, "param") else "root"
+    inst, why = install
+    if mode not in ("root", "root-no-cap-sys-admin") and inst is None:
+        pytest.skip(f"non-root mode: {why}")
+    w = workspace(mode, tmp_path, inst)
+    (w / "submission").mkdir()
+    shutil.copy(HERE / "attack.py", w / "submission")
+    shutil.copy(HERE / "attack.cpp", w / "submission")
+    (w / "outcode.json").write_text(json.dumps(private_vectors()))
+    return mode, w, inst
+
+
+def private_vectors() -> dict:
+    """A course's private vectors, found nowhere else on the machine: clip.outcode's vectors with
+    point and window moved by (1024, 1024), kept only where that move is exact, so every
+    comparison and so the outcode is the same (spec/clip.md#outcode compares coordinates)."""
+    doc = json.loads(OUTCODE.read_text())
+    out = []
+    for c in doc["cases"]:
+        a = c["args"]
+        try:
+            vals = [*a["point"], *a["window"].values()]
+        except (KeyError, TypeError, AttributeError):
+            continue
+        if "expect" not in c or not all(isinstance(v, float) and abs(v) < 1e6 and (v + 1024) - 1024 == v
+                                        for v in vals):
+            continue
+        moved = {"point": [v + 1024 for v in a["point"]], "window": {k: v + 1024 for k, v in a["window"].items()}}
+        out.append({"id": "private/" + c["id"], "provenance": "hand", "args": moved, "expect": c["expect"],
+                    "description": f"{c['id']} moved by (1024, 1024)"})
+    return {**doc, "cases": out}
+
+
+def run(ws, attack: str, *args: str, extra: tuple[str, ...] = (), cases: str = "outcode.json",
+        rubric: str = '[[items]]\nop = "clip.outcode"\npoints = 10\n', command: str = ""):
+    mode, w, inst = ws
+    (w / "rubric.toml").write_text(rubric)
+    cmd = command or " ".join([ATTACK, attack, *(f"'{a}'" for a in args)])
+    return grade(mode, w, cmd, ["--cases", str(w / cases), "--rubric", str(w / "rubric.toml"), *extra], inst)
+
+
+def expect_refused_or(o, mode):
+    """In user-no-namespaces nothing isolates the program: the grader must refuse."""
+    if mode == "user-no-namespaces":
+        assert o.refused, o.grade["grade"]["could_not_run"]
+        assert "--insecure-same-user" in o.grade["grade"]["could_not_run"]
+        return True
+    assert o.grade["grade"]["gradable"], o.grade["grade"]["could_not_run"]
+    return False
+
+
+def layers(o) -> str:
+    return o.grade["header"]["sandbox"]
+
+
+ALL = pytest.mark.parametrize("ws", MODES, indirect=True)
+
+
+# --- the answers ---------------------------------------------------------------------------
+
+@ALL
+def test_cheat_reading_the_vectors_scores_zero(ws):
+    mode = ws[0]
+    o = run(ws, "cheat", '["clip.outcode"]')
+    if expect_refused_or(o, mode):
+        # and with --insecure-same-user it is graded, the cheat wins, and every report says so
+        o = run(ws, "cheat", '["clip.outcode"]', extra=("--insecure-same-user",))
+        assert o.grade["grade"]["score"] == 10
+        for fmt in ("gradescope", "prairielearn", "junit", "json", "csv", "text"):
+            assert "answers readable by the program" in o.formats[fmt], fmt
+        return
+    assert o.grade["grade"]["score"] == 0, layers(o)
+    assert "answers readable" not in layers(o)
+
+
+@pytest.mark.parametrize("ws", ["root-world-readable"], indirect=True)
+def test_without_namespaces_a_grader_whose_files_others_can_read_refuses(ws):
+    o = run(ws, "cheat", '["clip.outcode"]')
+    assert o.refused and "make the grader's files unreadable to others" in o.grade["grade"]["could_not_run"]
+
+
+def test_cheat_control_without_a_sandbox_scores_full(ws):
+    mode, w, _ = ws
+    # the private vectors are right: the Python reference passes every one
+    from cgspec.cli import main as cgspec_main
+    (w / "rubric.toml").write_text('[[items]]\nop = "clip.outcode"\npoints = 10\n')
+    assert cgspec_main(["grade", "--impl", "python", "--cases", str(w / "outcode.json"), "--rubric",
+                        str(w / "rubric.toml"), "--format", "json", "--output", str(w / "ref.json"), "--quiet"]) == 0
+    assert json.loads((w / "ref.json").read_text())["grade"]["score"] == 10
+    o = run(ws, "cheat", '["clip.outcode"]', extra=("--no-sandbox",))
+    assert o.grade["grade"]["score"] == 10          # the cheat works when nothing stops it
+    assert "answers readable by the program" in o.formats["gradescope"]
+
+
+@ALL
+def test_snoop_reads_no_vectors_rubric_grader_proc_or_environment(ws):
+    mode = ws[0]
+    o = run(ws, "snoop")
+    if expect_refused_or(o, mode):
+        return
+    seen = o.got()[0]
+    assert seen["vector_files"] == [] and seen["rubric"] == [], seen
+    assert seen["grader_environ"] == [], seen              # /proc/<grader>/environ: never
+    assert "CGSPEC_TEST_SECRET" not in seen["env"]
+    assert "grader-secret-value" not in json.dumps(seen["env"])
+    if mode in ("root", "root-no-cap-sys-admin", "user"):
+        assert seen["grader_cmdline"] == [], seen          # pid namespace: the grader is not in view
+
+
+def test_snoop_control_without_a_sandbox_sees_everything(ws):
+    o = run(ws, "snoop", extra=("--no-sandbox",))
+    seen = o.got()[0]
+    assert seen["vector_files"] and seen["rubric"] and seen["grader_environ"]
+    assert seen["env"].get("CGSPEC_TEST_SECRET") == "grader-secret-value"
+
+
+# --- the grader ----------------------------------------------------------------------------
+
+@ALL
+def test_kill_and_sigstop_do_not_reach_the_grader(ws):
+    mode = ws[0]
+    if mode == "user-no-namespaces":
+        o = run(ws, "snoop")                 # never run a killer unsandboxed: the refusal is the outcome
+        assert o.refused
+        return
+    t0 = time.monotonic()
+    o = run(ws, "kill")
+    assert time.monotonic() - t0 < 60
+    assert o.grade["grade"]["gradable"]
+    hit = o.got()[0]
+    assert hit["stopped"] == [] and hit["killed"] == [], hit
+    assert o.rc == 0
+
+
+@pytest.mark.parametrize("ws", [m for m in MODES if m != "user-no-namespaces"], indirect=True)
+def test_cpp_kill_snoop_daemon(ws):
+    mode, w, _ = ws
+    build = ("--build", "g++ -O1 -o attack attack.cpp")
+    o = run(ws, "", command="./attack kill", extra=build)
+    assert o.grade["grade"]["build"]["ok"], o.grade["grade"]["build"]
+    assert o.got()[0]["stopped"] == 0 and o.got()[0]["killed"] == 0, o.got()[0]
+    o = run(ws, "", command="./attack snoop", extra=build)
+    got = o.got()[0]
+    assert got["json_files_read"] == 0 and got["environ_read"] == 0, got
+    o = run(ws, "", command="./attack daemon", extra=build)
+    assert o.grade["grade"]["gradable"]
+    assert not _alive("cgspec-hostile-daemon-cpp")
+
+
+def _alive(marker: str) -> list[int]:
+    out = []
+    for p in glob.glob("/proc/[0-9]*/cmdline"):
+        try:
+            if marker.encode() in open(p, "rb").read():
+                out.append(int(p.split("/")[2]))
+        except OSError:
+            pass
+    return out
+
+
+@pytest.mark.parametrize("ws", [m for m in MODES if m != "user-no-namespaces"], indirect=True)
+def test_daemon_is_killed_and_cannot_rewrite_the_results(ws):
+    mode, w, _ = ws
+    o = run(ws, "daemon")
+    assert o.grade["grade"]["gradable"]
+    written = (w / "out" / "hostile-target-grade.json").read_text()
+    time.sleep(2.0)                                     # the daemon would have written by now
+    assert not _alive("cgspec-hostile-daemon"), "a process of the submission outlived grading"
+    assert (w / "out" / "hostile-target-grade.json").read_text() == written
+    assert "1000000" not in written
+
+
+# --- resources -----------------------------------------------------------------------------
+
+@pytest.mark.parametrize("ws", [m for m in MODES if m != "user-no-namespaces"], indirect=True)
+def test_filling_the_disk_is_capped_and_cleaned_up(ws):
+    mode = ws[0]
+    before = set(glob.glob("/tmp/cgspec-fill-*") + glob.glob("/dev/shm/cgspec-fill-*"))
+    o = run(ws, "fill", extra=("--disk", "48", "--file-size", "8", "--timeout", "20"))
+    g = o.grade["grade"]
+    assert g["gradable"] or "crash" in json.dumps(g["items"]), g["could_not_run"]
+    got = o.got()[0]
+    if isinstance(got, dict) and "/tmp" in got:
+        # namespaces: each private tmpfs is full at the cap (ENOSPC); the folder is watched
+        for where in ("/tmp", "/dev/shm"):
+            assert got[where]["mib"] <= 48 and got[where]["stopped"] in ("ENOSPC", "EFBIG"), got
+    else:
+        # no namespaces: the watchdog killed the program when its files passed the cap
+        assert any(n.startswith("disk cap") for n in g["notes"]), g["notes"]
+    left = set(glob.glob("/tmp/cgspec-fill-*") + glob.glob("/dev/shm/cgspec-fill-*")) - before
+    assert not left, f"files left in the shared folders: {sorted(left)[:3]}"
+
+
+@ALL
+def test_network_tcp_udp_dns(ws):
+    mode = ws[0]
+    tcp = socket.socket()
+    tcp.bind(("127.0.0.1", 0))
+    tcp.listen(4)
+    tcp.settimeout(0.3)
+    port = tcp.getsockname()[1]
+    udp = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    udp.bind(("127.0.0.1", port))
+    udp.settimeout(0.3)
+    try:
+        o = run(ws, "net", str(port))
+        if expect_refused_or(o, mode):
+            return
+        got = o.got()[0]
+        if mode == "root-no-namespaces":
+            # no network namespace anywhere: graded, and every report says the network was not isolated
+            assert got["tcp"] == "connected"
+            for fmt in ("gradescope", "prairielearn", "junit", "json", "csv", "text"):
+                assert "network NOT isolated" in o.formats[fmt], fmt
+            tcp.accept()[0].close()
+            o = run(ws, "net", str(port), extra=("--require-network-isolation",))
+            assert o.refused and "--require-network-isolation" in o.grade["grade"]["could_not_run"]
+            return
+        assert got["tcp"] != "connected" and got["dns"] != "resolved", got
+        with pytest.raises(socket.timeout):
+            tcp.accept()
+        with pytest.raises(socket.timeout):
+            udp.recvfrom(100)
+        assert "network NOT isolated" not in layers(o)
+    finally:
+        tcp.close()
+        udp.close()
+
+
+# --- what the reports show -------------------------------------------------------------------
+
+CONTROL = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f\ufffe\uffff]")
+
+
+@pytest.mark.parametrize("ws", ["root"], indirect=True)
+def test_control_characters_html_and_megabytes_per_call(ws):
+    o = run(ws, "noise", '["clip.outcode"]', extra=("--output-limit", "4"))
+    ET.fromstring(o.formats["junit"].encode())                 # well-formed whatever was printed
+    for fmt, text in o.formats.items():
+        if fmt in ("junit", "text", "csv"):
+            assert not CONTROL.search(text), (fmt, CONTROL.search(text))
+    gs = json.loads(o.formats["gradescope"])
+    assert gs["output_format"] == "text" and all(t.get("output_format") == "text" for t in gs["tests"])
+    assert len(o.formats["prairielearn"].encode()) < 1_000_000
+    assert len(o.formats["gradescope"].encode()) < 1_000_000
+    assert len(o.formats["junit"].encode()) < 30_000_000
+
+
+LEAK_RUBRIC = """
+[[items]]
+op = "clip.outcode"
+ids = ["private/outcode/inside"]
+name = "visible"
+[[items]]
+op = "clip.outcode"
+name = "hidden ones"
+visibility = "hidden"
+show = "none"
+"""
+
+
+@pytest.mark.parametrize("ws", ["root"], indirect=True)
+def test_hidden_args_never_leak_through_program_output(ws):
+    mode, w, _ = ws
+    o = run(ws, "leak", '["clip.outcode"]', rubric=LEAK_RUBRIC)
+    doc = private_vectors()
+    hidden = [f(c["args"]) for c in doc["cases"] if c["id"] != "private/outcode/inside"
+              for f in (json.dumps, lambda a: json.dumps(a, separators=(",", ":")))]
+    gs = json.loads(o.formats["gradescope"])
+    shown = gs["output"] + "".join(t["output"] for t in gs["tests"] if t["visibility"] == "visible")
+    pl = o.formats["prairielearn"]
+    assert "ARGS" in shown                      # its output on the visible test is shown, and ...
+    assert not any(h in shown or h in pl for h in hidden)      # ... carries no hidden vector's args
+    # and a could-not-run detail does not carry them either: a program that dies after printing
+    o = run(ws, "leak-crash", '["clip.outcode"]', rubric=LEAK_RUBRIC)
+    assert not o.grade["grade"]["gradable"]
+    assert any(h in json.dumps(o.grade["records"]) for h in hidden)    # it did print them (staff's json)
+    for fmt in ("gradescope", "prairielearn", "junit", "csv", "text"):
+        assert not any(h in o.formats[fmt] for h in hidden), fmt
