@@ -22,10 +22,6 @@ from ..paths import ROOT
 from .rubric import default_rubric, load as load_rubric, to_toml
 from .scaffold import KITS, files as kit_files
 
-# what the runner needs to grade (no oracles, no fuzzing): the pins of requirements.txt
-GRADE_REQUIREMENTS = ("attrs", "jsonschema", "jsonschema-specifications", "markdown-it-py", "mdurl", "Pygments",
-                      "referencing", "rich", "rpds-py", "typing_extensions")
-
 # offline builds in the sandbox: setup.sh fetches the kit's dependencies into /opt/cgspec (readable
 # by everyone), the build copies them into the sandbox's HOME first
 OFFLINE_BUILD = {
@@ -45,58 +41,64 @@ PREFETCH = {
              'chmod -R a+rX /opt/cgspec'),
 }
 
+# Gradescope's limit is 10 minutes by default: the whole grading gets a budget under it, so
+# results.json is always written in time (a watchdog writes "time limit reached" if need be).
+BUDGET = 540
+
 SETUP = """#!/usr/bin/env bash
-# Gradescope runs this once, as root, with the network, when it builds the autograder image.
-# Written by `cgspec autograder --lang {lang}`.
+# Gradescope runs this once, as root, with the network, when it builds the autograder image
+# (Ubuntu 22.04 with Python 3.10, or 24.04 with 3.12). Written by `cgspec autograder --lang {lang}`.
+# CGSPEC_AUTOGRADER_ROOT (default /autograder), CGSPEC_PYTHON and CGSPEC_SKIP_APT=1 let a test lay
+# it out elsewhere.
 set -euo pipefail
-SRC=/autograder/source/cgspec
-apt-get update -qq
-DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3 python3-venv util-linux {apt}
-python3 -m venv /autograder/source/.venv
-/autograder/source/.venv/bin/pip install -q --disable-pip-version-check -r "$SRC/requirements-grade.txt"
-/autograder/source/.venv/bin/pip install -q --disable-pip-version-check --no-deps -e "$SRC/runner"
+AG="${{CGSPEC_AUTOGRADER_ROOT:-/autograder}}"
+SRC="$AG/source/cgspec"
+if [ "${{CGSPEC_SKIP_APT:-}}" != 1 ]; then
+  apt-get update -qq
+  # bubblewrap: the sandbox's namespaces (spec/grading.md#layers)
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3 python3-venv util-linux bubblewrap {apt}
+fi
+"${{CGSPEC_PYTHON:-python3}}" -m venv "$AG/source/.venv"
+# the runner's own version ranges (runner/pyproject.toml), not CI's lock file: the pins need a
+# newer Python than some images have
+"$AG/source/.venv/bin/pip" install -q --disable-pip-version-check "$SRC/runner"
 mkdir -p /opt/cgspec
 {prefetch}
-/autograder/source/.venv/bin/cgspec --version
+# the vectors, the rubric and the runner are the grader's alone: where the sandbox has no mount
+# namespace its uid must not read them
+chmod -R go-rwx "$AG/source"
+"$AG/source/.venv/bin/cgspec" --version
 """
 
 RUN = """#!/usr/bin/env bash
 # Gradescope runs this for each submission (in /autograder/submission), as root. cgspec builds
-# and runs the program in its sandbox (limits, no network, an unprivileged uid, a private copy of
-# the submission) and writes results.json; should cgspec itself fail, a could-not-run result is
-# written here, so the student always sees why. Written by `cgspec autograder --lang {lang}`.
+# and runs the program in its sandbox and writes results.json within the time budget; should
+# cgspec itself fail, a could-not-run result is written here, so the student always sees why.
+# Written by `cgspec autograder --lang {lang}`.
 set -uo pipefail
-AG="${{AUTOGRADER:-/autograder}}"
+AG="${{CGSPEC_AUTOGRADER_ROOT:-${{AUTOGRADER:-/autograder}}}}"
 SRC="$AG/source/cgspec"
 CGSPEC="${{CGSPEC:-$AG/source/.venv/bin/cgspec}}"
 export CGSPEC_ROOT="$SRC"
 RESULTS="$AG/results/results.json"
 mkdir -p "$AG/results"
+chmod 700 "$AG/results"
+chmod -R go-rwx "$AG/source" 2>/dev/null
 rm -f "$RESULTS"
 "$CGSPEC" grade "$AG/submission" --impl {impl} {build} --rubric "$SRC/rubric.toml" {cases} \\
-  --format gradescope --output "$RESULTS" {extra}
+  --format gradescope --output "$RESULTS" --time-budget {budget} {extra}
 status=$?
 if [ ! -s "$RESULTS" ]; then
   cat > "$RESULTS" <<JSON
 {{"score": 0, "output": "cgspec could not grade this submission (exit status $status); please tell the course staff.",
+ "output_format": "text", "stdout_visibility": "hidden",
  "tests": [{{"name": "could not run: the grader failed (exit status $status)", "number": "0", "score": 0, "max_score": 0,
-            "status": "failed", "visibility": "visible", "tags": ["could-not-run"],
+            "status": "failed", "visibility": "visible", "tags": ["could-not-run"], "output_format": "text",
             "output": "The autograder itself failed before it could write a report (exit status $status)."}}]}}
 JSON
 fi
 exit 0
 """
-
-
-def _requirements() -> str:
-    pins = {}
-    for line in (ROOT / "requirements.txt").read_text().splitlines():
-        if "==" in line and not line.startswith("#"):
-            name = line.split("==")[0].strip()
-            pins[name.lower()] = line.strip()
-    out = [pins[n.lower()] for n in GRADE_REQUIREMENTS if n.lower() in pins]
-    out.append('tomli==2.2.1; python_version < "3.11"')     # tomllib before Python 3.11
-    return "# the runner's pins from cgspec's requirements.txt, grading only\n" + "\n".join(out) + "\n"
 
 
 def _add(z: zipfile.ZipFile, arc: str, data: bytes, executable: bool = False) -> None:
@@ -135,16 +137,15 @@ def write_autograder(out: Path, lang: str, command: Optional[str] = None, build:
             case_args = ['--cases "$SRC/vectors"']
         else:
             _add_tree(z, ROOT / "cases", "cgspec/cases")
-        _add_tree(z, ROOT / "runner", "cgspec/runner", skip=("tests",))
+        _add_tree(z, ROOT / "runner", "cgspec/runner", skip=("tests", "build"))
         _add_tree(z, ROOT / "spec", "cgspec/spec")
         for rel, text in kit_files(lang).items():
             _add(z, f"cgspec/kit/{rel}", text.encode())
         _add(z, "cgspec/rubric.toml", rubric_text.encode())
-        _add(z, "cgspec/requirements-grade.txt", _requirements().encode())
         setup = SETUP.format(lang=lang, apt=" ".join(kit.apt), prefetch=PREFETCH[lang] or "true")
         run = RUN.format(lang=lang, impl=shlex.quote(f"student={command}"),
                          build=f"--build {shlex.quote(build)}" if build else "",
-                         cases=" ".join(case_args), extra=grade_args)
+                         cases=" ".join(case_args), budget=BUDGET, extra=grade_args)
         _add(z, "setup.sh", setup.encode(), executable=True)
         _add(z, "run_autograder", run.encode(), executable=True)
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -5,7 +5,10 @@ from __future__ import annotations
 import argparse
 import fnmatch
 import json
+import os
 import sys
+import threading
+import time
 from pathlib import Path
 from typing import Optional
 
@@ -63,8 +66,51 @@ def _limits(a: argparse.Namespace) -> Limits:
                   file_size_mb=a.file_size, output_mb=a.output_limit, disk_mb=a.disk)
 
 
+def _platform(a: argparse.Namespace) -> None:
+    """--platform: the paths a grading platform's image uses (base paths overridable for tests)."""
+    if a.platform == "gradescope":
+        base = Path(os.environ.get("CGSPEC_AUTOGRADER_ROOT", "/autograder"))
+        a.submission = a.submission or str(base / "submission")
+        a.output = a.output or str(base / "results" / "results.json")
+        a.format = "gradescope"
+    elif a.platform == "prairielearn":
+        # PrairieLearn's external grader: the files in /grade/student, results in /grade/results
+        base = Path(os.environ.get("CGSPEC_PRAIRIELEARN_ROOT", "/grade"))
+        a.submission = a.submission or str(base / "student")
+        a.output = a.output or str(base / "results" / "results.json")
+        a.format = "prairielearn"
+
+
+def _watchdog(a: argparse.Namespace, label: str, command, rubric: Rubric, files) -> threading.Timer:
+    """At the end of --time-budget, write a report saying "time limit reached" (so the platform
+    has one before its own limit kills everything), kill every sandbox, exit."""
+    def fire() -> None:
+        from .sandbox import LIVE
+        for sb in list(LIVE):
+            try:
+                sb.reap()
+            except Exception:       # noqa: BLE001 - the report matters more
+                pass
+        cmd = command if isinstance(command, str) else " ".join(command)
+        g = Grade(label, cmd, a.submission, rubric, [], provenance("", [str(f) for f in files], rubric, a.seed,
+                                                                   rubric.level),
+                  could_not_run=f"time limit reached: the grader's time budget of {a.time_budget:g} s ran out "
+                                "before the grading finished")
+        if a.output:
+            Path(a.output).parent.mkdir(parents=True, exist_ok=True)
+            Path(a.output).write_text(render(g, a.format if a.format != "text" else "json"), encoding="utf-8")
+        print(f"cgspec grade: {g.could_not_run}", file=sys.stderr)
+        os._exit(1)
+    t = threading.Timer(a.time_budget, fire)
+    t.daemon = True
+    t.start()
+    return t
+
+
 def cmd_grade(a: argparse.Namespace) -> int:
     err = Console(stderr=True, highlight=False)
+    _platform(a)
+    started = time.monotonic()
     if len(a.impl) != 1:
         print("cgspec grade: give exactly one --impl (LABEL=COMMAND, or python/cpp/rust)", file=sys.stderr)
         return 2
@@ -106,6 +152,12 @@ def cmd_grade(a: argparse.Namespace) -> int:
                         in_place=a.in_place, seed=a.seed, window=a.window, keep_workdir=a.keep_workdir,
                         provide=tuple(provide), insecure=a.insecure_same_user,
                         require_network_isolation=a.require_network_isolation)
+    watchdog = None
+    if a.time_budget:
+        # the run ends early enough for the report to be written inside the budget
+        opts.deadline = started + max(1.0, a.time_budget - min(30.0, a.time_budget / 10))
+        if not a.batch:
+            watchdog = _watchdog(a, label, command, rubric, files)
     if a.batch:
         from .batch import grade_batch
         if not a.submission:
@@ -131,6 +183,8 @@ def cmd_grade(a: argparse.Namespace) -> int:
             err.print(f"{len(grades)} submissions graded; {a.format} written to {where}", markup=False)
         return 0 if all(g.gradable for g in grades) else 1
     g = grade_submission(label, command, a.submission, cases, files, rubric, opts)
+    if watchdog is not None:
+        watchdog.cancel()
     if a.all_formats:
         folder = Path(a.all_formats)
         folder.mkdir(parents=True, exist_ok=True)
@@ -240,6 +294,13 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     s.add_argument("--no-sandbox", action="store_true", help="run the program as is (trusted code only)")
     s.add_argument("--in-place", action="store_true", help="run in the submission folder itself, not a private copy")
     s.add_argument("--keep-workdir", action="store_true", help="keep the private working copy (debugging)")
+    g.add_argument("--platform", choices=("gradescope", "prairielearn"),
+                   help="use the platform's paths: Gradescope /autograder/submission -> /autograder/results/"
+                        "results.json (CGSPEC_AUTOGRADER_ROOT), PrairieLearn /grade/student -> "
+                        "/grade/results/results.json (CGSPEC_PRAIRIELEARN_ROOT)")
+    g.add_argument("--time-budget", type=float, metavar="S",
+                   help="the whole grading's time: build and run end early enough to write the report in time, "
+                        "and a watchdog writes a 'time limit reached' report at S (the autograder: 540)")
     g.add_argument("--window", type=int, default=64, help=argparse.SUPPRESS)
     g.add_argument("--quiet", action="store_true", help="no summary on stderr")
     g.set_defaults(func=cmd_grade)

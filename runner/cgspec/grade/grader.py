@@ -34,6 +34,7 @@ class GradeOptions:
     provide: tuple[Path, ...] = ()          # files the program may use, copied into the sandbox
     insecure: bool = False                  # --insecure-same-user
     require_network_isolation: bool = False
+    deadline: Optional[float] = None        # time.monotonic() by which the run must be over (--time-budget)
 
 
 def protected_paths(files: Sequence[Path], rubric: Rubric) -> list[Path]:
@@ -94,7 +95,10 @@ def grade_submission(label: str, command: Union[str, Sequence[str]], submission:
         g.provenance["sandbox"] = sandbox.summary()
         g.provenance["sandbox_layers"] = sandbox.layer_list()
         if opts.build:
-            b = sandbox.build(opts.build, opts.limits.build_timeout)
+            build_timeout = opts.limits.build_timeout
+            if opts.deadline is not None:
+                build_timeout = max(1.0, min(build_timeout, opts.deadline - time.monotonic()))
+            b = sandbox.build(opts.build, build_timeout)
             g.build = b.as_dict()
             if not b.ok:
                 g.could_not_run = f"the build failed: `{opts.build}`: {b.status}"
@@ -109,6 +113,9 @@ def grade_submission(label: str, command: Union[str, Sequence[str]], submission:
             for ph in phases:
                 rng.shuffle(ph)
         deadline = time.monotonic() + opts.limits.run_timeout
+        if opts.deadline is not None and opts.deadline < deadline:
+            deadline = opts.deadline
+            g.notes.append(f"the time budget leaves the run {max(0.0, deadline - time.monotonic()):.0f} s")
         impl = sandbox.implementation(label, command)
         run = None
         for ph in phases:
@@ -136,8 +143,7 @@ def grade_submission(label: str, command: Union[str, Sequence[str]], submission:
                            f"{opts.limits.output_mb:g} MiB (e.g. at {cut[0].case.id})")
         if run.run_timed_out:
             n = sum("whole-run timeout" in r.note for r in run.results)
-            g.notes.append(f"time limit reached (whole-run timeout): the run was stopped after "
-                           f"{opts.limits.run_timeout:g} s; "
+            g.notes.append(f"time limit reached (whole-run timeout): the run was stopped at its deadline; "
                            f"{n} vectors were not answered in time")
         dead = detect_could_not_run(run.results)
         if dead is not None:

@@ -63,6 +63,9 @@ SYSTEM_RO = ("/usr", "/etc", "/opt", "/bin", "/sbin", "/lib", "/lib32", "/lib64"
 ANSWERS_READABLE = "answers readable by the program"
 
 
+LIVE: set = set()                   # the sandboxes not yet closed (the time-budget watchdog reaps them)
+
+
 class SandboxError(Exception):
     """The sandbox cannot be set up as asked (answers readable, network not isolated when required)."""
 
@@ -430,7 +433,7 @@ def _owned_entries(top: str, uid: int) -> list[str]:
     return out
 
 
-@dataclass
+@dataclass(eq=False)
 class Sandbox:
     """One submission's sandbox: a private working copy, the layers, limits."""
 
@@ -540,6 +543,7 @@ class Sandbox:
         if in_place and sb.uid is not None and sb.source is not None:
             sb.notes.append("ran in place: the submission folder was made the sandbox user's")
         os.chmod(sb.root, 0o711)        # the uid can pass through, not list it
+        LIVE.add(sb)
         if enabled:
             sb._watch = threading.Thread(target=sb._disk_watchdog, daemon=True)
             sb._watch.start()
@@ -752,6 +756,7 @@ class Sandbox:
             kill_uid(self.uid)
 
     def close(self, keep: bool = False) -> None:
+        LIVE.discard(self)
         self._stop.set()
         self.reap()
         if self.uid is not None and not self.namespaces:

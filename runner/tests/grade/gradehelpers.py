@@ -1,11 +1,13 @@
 """Shared by the grading tests (imported by name: pytest puts this folder on sys.path)."""
 
+import json
 import os
 from pathlib import Path
 
 import pytest
 
 from cgspec.grade.scaffold import KITS
+from cgspec.paths import CASES
 
 HERE = Path(__file__).parent
 HOSTILE = HERE / "fakes" / "hostile.py"
@@ -81,3 +83,24 @@ def fill_in_outcode(lang: str, kit: Path) -> None:
     path.write_text(text.replace(stub, body))
 
 
+
+
+def private_vectors() -> dict:
+    """A course's private vectors, found nowhere else on the machine: clip.outcode's vectors with
+    point and window moved by (1024, 1024), kept only where that move is exact, so every
+    comparison and so the outcode is the same (spec/clip.md#outcode compares coordinates)."""
+    doc = json.loads((CASES / "clip" / "outcode.json").read_text())
+    out = []
+    for c in doc["cases"]:
+        a = c["args"]
+        try:
+            vals = [*a["point"], *a["window"].values()]
+        except (KeyError, TypeError, AttributeError):
+            continue
+        if "expect" not in c or not all(isinstance(v, float) and abs(v) < 1e6 and (v + 1024) - 1024 == v
+                                        for v in vals):
+            continue
+        moved = {"point": [v + 1024 for v in a["point"]], "window": {k: v + 1024 for k, v in a["window"].items()}}
+        out.append({"id": "private/" + c["id"], "provenance": "hand", "args": moved, "expect": c["expect"],
+                    "description": f"{c['id']} moved by (1024, 1024)"})
+    return {**doc, "cases": out}

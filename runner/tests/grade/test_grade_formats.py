@@ -4,6 +4,7 @@ the Python reference, a deliberately broken copy of it, and programs that cannot
 from __future__ import annotations
 
 import csv
+import re
 import io
 import json
 import time
@@ -297,3 +298,54 @@ def test_batch_grading_one_csv_row_per_submission_in_parallel(tmp_path):
         "alice.gradescope.json", "bob.gradescope.json", "carol.gradescope.json"}
     # three 2 s builds at once, not one after another
     assert took < 5.5, f"{took:.1f} s"
+
+
+# --- what the platforms accept, whatever the program printed --------------------------------
+
+NASTY = "<b>x</b>\x1b[31m\x00\x07\x0b\x0c\x1f\x7f\ufffe"
+BAD_XML = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ufffe\uffff]")
+
+
+def test_formats_survive_control_characters_and_megabytes_of_output(tmp_path):
+    g = clip_grade(tmp_path, rubric_text='[[items]]\nop = "clip.cohen_sutherland"\n')
+    bad = [r for r in g.results() if r.outcome != "pass"]
+    assert len(bad) > 50
+    for r in bad:                               # 40 MB of program output in all, every byte kind
+        r.diagnostics = [(NASTY + "y" * 2000)] * 400
+        r.note = NASTY
+    text = junit(g)
+    ET.fromstring(text.split("\n", 1)[1])       # well-formed
+    assert not BAD_XML.search(text)
+    assert "\\x1b" in text                      # the escape is kept, visibly
+    assert len(text.encode()) < 30_000_000      # GitLab's limit
+    pl = render(g, "prairielearn")
+    assert len(pl.encode()) < 1_000_000 and not BAD_XML.search(json.loads(pl)["tests"][0]["output"])
+    gs = json.loads(render(g, "gradescope"))
+    assert gs["output_format"] == "text" and gs["tests"][0]["output_format"] == "text"
+    assert not BAD_XML.search(gs["tests"][0]["output"]) and "<b>x</b>" in gs["tests"][0]["output"]   # text, not HTML
+    for fmt in ("csv", "text"):
+        assert not BAD_XML.search(render(g, fmt))
+
+
+def test_top_level_visibility_is_never_overridden_by_a_visible_test(tmp_path):
+    rubric = 'visibility = "after_due_date"\n[[items]]\nop = "clip.outcode"\nvisibility = "visible"\n' \
+             '[[items]]\nop = "clip.lb_rule"\nvisibility = "hidden"\n'
+    g = clip_grade(tmp_path, rubric)
+    doc = gradescope(g)
+    assert doc["visibility"] == "after_due_date" and doc["stdout_visibility"] == "hidden"
+    vis = {t["name"]: t["visibility"] for t in doc["tests"]}
+    assert vis == {"clip.outcode": "after_due_date", "clip.lb_rule": "hidden"}
+    # nothing is shown now, so PrairieLearn (which shows everything at once) shows scores only
+    assert all("args" not in t["output"] for t in prairielearn(g)["tests"])
+
+
+def test_provenance_in_every_format(tmp_path):
+    g = clip_grade(tmp_path, seed=11)
+    p = g.provenance
+    assert p["sandbox_layers"] and "rlimits" in p["sandbox"]
+    want = [p["runner_version"], p["vectors_sha256"], p["rubric_sha256"], "11", p["python"], p["started"], p["sandbox"]]
+    assert len(p["vectors_sha256"]) == 64
+    for fmt in ("gradescope", "prairielearn", "junit", "json", "csv"):
+        text = render(g, fmt)
+        for w in want:
+            assert w in text, (fmt, w)

@@ -20,6 +20,7 @@ from pathlib import Path
 import pytest
 
 from cgspec.paths import CASES
+from gradehelpers import private_vectors
 from hostile_modes import MODES, grade, unprivileged_install, workspace
 
 HERE = Path(__file__).parent / "hostile"
@@ -48,27 +49,6 @@ def ws(tmp_path, install, request):
     shutil.copy(HERE / "attack.cpp", w / "submission")
     (w / "outcode.json").write_text(json.dumps(private_vectors()))
     return mode, w, inst
-
-
-def private_vectors() -> dict:
-    """A course's private vectors, found nowhere else on the machine: clip.outcode's vectors with
-    point and window moved by (1024, 1024), kept only where that move is exact, so every
-    comparison and so the outcode is the same (spec/clip.md#outcode compares coordinates)."""
-    doc = json.loads(OUTCODE.read_text())
-    out = []
-    for c in doc["cases"]:
-        a = c["args"]
-        try:
-            vals = [*a["point"], *a["window"].values()]
-        except (KeyError, TypeError, AttributeError):
-            continue
-        if "expect" not in c or not all(isinstance(v, float) and abs(v) < 1e6 and (v + 1024) - 1024 == v
-                                        for v in vals):
-            continue
-        moved = {"point": [v + 1024 for v in a["point"]], "window": {k: v + 1024 for k, v in a["window"].items()}}
-        out.append({"id": "private/" + c["id"], "provenance": "hand", "args": moved, "expect": c["expect"],
-                    "description": f"{c['id']} moved by (1024, 1024)"})
-    return {**doc, "cases": out}
 
 
 def run(ws, attack: str, *args: str, extra: tuple[str, ...] = (), cases: str = "outcode.json",
@@ -110,6 +90,7 @@ def test_cheat_reading_the_vectors_scores_zero(ws):
             assert "answers readable by the program" in o.formats[fmt], fmt
         return
     assert o.grade["grade"]["score"] == 0, layers(o)
+    assert {r["outcome"] for r in o.grade["records"]} == {"fail"}      # it ran and answered, wrongly
     assert "answers readable" not in layers(o)
 
 
