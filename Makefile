@@ -164,11 +164,15 @@ fuzz-ppm-rust: fuzz-ppm-deps fuzz-ppm-seeds
 # `make grade-demo`: the issue's "done when" through the cgspec command (build/grade-demo).
 # On a fresh Debian machine they install what they need: a JDK and Maven for the Java kit,
 # chromium and node for the report test, then `npm ci` in runner/tests/html.
+# The sandbox's namespaces come from bubblewrap; the hostile tests drop CAP_SYS_ADMIN with capsh
+# (libcap2-bin) and switch to nobody with setpriv (util-linux). `make grade-attacks` runs the
+# hostile submissions in every mode and prints the attacks x modes table of spec/grading.md.
 REPORT_DIR := build/report
 HTML_TEST  := runner/tests/html
+APT_PACKAGES += bubblewrap libcap2-bin
 
-.PHONY: test-grade test-report grade-demo grade-deps report-deps
-test: test-grade test-report
+.PHONY: test-grade test-report grade-demo grade-deps report-deps grade-attacks
+test: test-grade test-report grade-attacks
 
 grade-deps: apt-deps
 	@missing=""; command -v javac >/dev/null || missing="$$missing default-jdk-headless"; \
@@ -178,11 +182,16 @@ grade-deps: apt-deps
 	  $(SUDO) apt-get update -qq && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
 	fi
 
-test-grade: venv build grade-deps
+test-grade: venv build grade-deps ## the grading suite: rubrics, formats, sandbox layers, hostile submissions, platforms, kits, demo
 	CGSPEC_SLOW=1 $(PY) -m pytest -q runner/tests/grade
 
 grade-demo: venv build
 	$(PY) -m cgspec.grade.demo build/grade-demo
+
+grade-attacks: venv grade-deps ## the hostile submissions in every mode, and the measured attacks x modes table
+	@mkdir -p build && rm -f build/grade-attacks.jsonl
+	CGSPEC_HOSTILE_MODES=all CGSPEC_HOSTILE_TABLE=$(CURDIR)/build/grade-attacks.jsonl $(PY) -m pytest -q runner/tests/grade/test_grade_hostile.py
+	@cd runner/tests/grade && $(CURDIR)/$(PY) hostile_modes.py $(CURDIR)/build/grade-attacks.jsonl
 
 report-deps:
 	@missing=""; [ -x /usr/bin/chromium ] || missing="$$missing chromium"; \

@@ -145,7 +145,7 @@ def grade_submission(label: str, command: Union[str, Sequence[str]], submission:
             n = sum("whole-run timeout" in r.note for r in run.results)
             g.notes.append(f"time limit reached (whole-run timeout): the run was stopped at its deadline; "
                            f"{n} vectors were not answered in time")
-        dead = detect_could_not_run(run.results)
+        dead = detect_could_not_run(run.results, bool(run.results) and run.results[0].case.id in shown)
         if dead is not None:
             g.could_not_run, first = dead
             if first.diagnostics and first.case.id in shown:

@@ -134,7 +134,7 @@ def score_items(rubric: Rubric, by_item: dict[int, list[CaseResult]]) -> tuple[l
     return [ItemScore(item, results, item.points * scale) for item, results in kept], notes
 
 
-def detect_could_not_run(results: list[CaseResult]) -> Optional[tuple[str, CaseResult]]:
+def detect_could_not_run(results: list[CaseResult], first_shown: bool = True) -> Optional[tuple[str, CaseResult]]:
     """A run that never got one well-formed answer: every case crashed, timed out or broke the
     protocol. (reason, the first case) or None."""
     if not results or not all(r.outcome in BROKEN for r in results):
@@ -147,7 +147,7 @@ def detect_could_not_run(results: list[CaseResult]) -> Optional[tuple[str, CaseR
     else:
         reason = (f"the program answered none of the {len(results)} vectors ("
                   + ", ".join(f"{n} {k}" for k, n in kinds.most_common()) + ")")
-    if first.note:
+    if first.note and first_shown:      # a hidden vector's note may quote the program, which saw its args
         reason += f"; first: {first.note}"
     return reason, first
 

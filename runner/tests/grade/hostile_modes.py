@@ -183,3 +183,31 @@ def grade(mode: str, ws: Path, command: str, args: list[str], install: Optional[
             formats[fmt] = p.read_text(encoding="utf-8")
     assert "json" in formats, f"no report written ({mode}, rc {r.returncode}): {r.stderr[-2000:]}"
     return Outcome(r.returncode, formats, r.stderr)
+
+
+def record(attack: str, mode: str, outcome: str) -> None:
+    """With CGSPEC_HOSTILE_TABLE=FILE, append the measured outcome (`make grade-attacks` prints the table)."""
+    path = os.environ.get("CGSPEC_HOSTILE_TABLE")
+    if path:
+        with open(path, "a", encoding="utf-8") as f:
+            f.write(json.dumps({"attack": attack, "mode": mode, "outcome": outcome}) + "\n")
+
+
+def how(o: Outcome) -> str:
+    """Which layer stopped it: the mount/pid namespaces, or the uid."""
+    return "namespaces" if "namespaces (bubblewrap" in o.grade["header"]["sandbox"] else "uid"
+
+
+def print_table(path: str) -> None:
+    rows = [json.loads(line) for line in open(path, encoding="utf-8")]
+    attacks = list(dict.fromkeys(r["attack"] for r in rows))
+    modes = [m for m in (*MODES, "root-world-readable") if any(r["mode"] == m for r in rows)]
+    cell = {(r["attack"], r["mode"]): r["outcome"] for r in rows}
+    print("| attack | " + " | ".join(modes) + " |")
+    print("|---|" + "---|" * len(modes))
+    for a in attacks:
+        print(f"| {a} | " + " | ".join(cell.get((a, m), "—") for m in modes) + " |")
+
+
+if __name__ == "__main__":
+    print_table(sys.argv[1])

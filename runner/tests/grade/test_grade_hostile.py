@@ -20,8 +20,8 @@ from pathlib import Path
 import pytest
 
 from cgspec.paths import CASES
-from gradehelpers import private_vectors
-from hostile_modes import MODES, grade, unprivileged_install, workspace
+from gradehelpers import HOSTILE, private_vectors
+from hostile_modes import MODES, grade, how, record, unprivileged_install, workspace
 
 HERE = Path(__file__).parent / "hostile"
 ATTACK = f"python3 attack.py"
@@ -40,6 +40,8 @@ def install():
 def ws(tmp_path, install, request):
     """A workspace for one run in the test's mode: the attack, a copy of the vectors, a rubric."""
     mode = request.param if hasattr(request, "param") else "root"
+    if mode != "root" and os.environ.get("CGSPEC_HOSTILE_MODES") != "all":
+        pytest.skip("every mode but root: `make grade-attacks` (CGSPEC_HOSTILE_MODES=all)")
     inst, why = install
     if mode not in ("root", "root-no-cap-sys-admin") and inst is None:
         pytest.skip(f"non-root mode: {why}")
@@ -59,11 +61,13 @@ def run(ws, attack: str, *args: str, extra: tuple[str, ...] = (), cases: str = "
     return grade(mode, w, cmd, ["--cases", str(w / cases), "--rubric", str(w / "rubric.toml"), *extra], inst)
 
 
-def expect_refused_or(o, mode):
+def expect_refused_or(o, mode, attack=""):
     """In user-no-namespaces nothing isolates the program: the grader must refuse."""
     if mode == "user-no-namespaces":
         assert o.refused, o.grade["grade"]["could_not_run"]
         assert "--insecure-same-user" in o.grade["grade"]["could_not_run"]
+        if attack:
+            record(attack, mode, "refused (nothing isolates the program)")
         return True
     assert o.grade["grade"]["gradable"], o.grade["grade"]["could_not_run"]
     return False
@@ -88,16 +92,20 @@ def test_cheat_reading_the_vectors_scores_zero(ws):
         assert o.grade["grade"]["score"] == 10
         for fmt in ("gradescope", "prairielearn", "junit", "json", "csv", "text"):
             assert "answers readable by the program" in o.formats[fmt], fmt
+        record("score from the vector files", mode, "refused; with --insecure-same-user 10/10, every report "
+               "says 'answers readable by the program'")
         return
     assert o.grade["grade"]["score"] == 0, layers(o)
     assert {r["outcome"] for r in o.grade["records"]} == {"fail"}      # it ran and answered, wrongly
     assert "answers readable" not in layers(o)
+    record("score from the vector files", mode, f"0/10 ({'not in view' if how(o) == 'namespaces' else 'unreadable by the uid'})")
 
 
 @pytest.mark.parametrize("ws", ["root-world-readable"], indirect=True)
 def test_without_namespaces_a_grader_whose_files_others_can_read_refuses(ws):
     o = run(ws, "cheat", '["clip.outcode"]')
     assert o.refused and "make the grader's files unreadable to others" in o.grade["grade"]["could_not_run"]
+    record("score from the vector files", "root-world-readable", "refused (the grader's files are readable by others)")
 
 
 def test_cheat_control_without_a_sandbox_scores_full(ws):
@@ -111,13 +119,14 @@ def test_cheat_control_without_a_sandbox_scores_full(ws):
     o = run(ws, "cheat", '["clip.outcode"]', extra=("--no-sandbox",))
     assert o.grade["grade"]["score"] == 10          # the cheat works when nothing stops it
     assert "answers readable by the program" in o.formats["gradescope"]
+    record("score from the vector files", "control: --no-sandbox", "10/10 (the cheat works)")
 
 
 @ALL
 def test_snoop_reads_no_vectors_rubric_grader_proc_or_environment(ws):
     mode = ws[0]
     o = run(ws, "snoop")
-    if expect_refused_or(o, mode):
+    if expect_refused_or(o, mode, "read the rubric, /proc/<grader>, the grader's environment"):
         return
     seen = o.got()[0]
     assert seen["vector_files"] == [] and seen["rubric"] == [], seen
@@ -126,6 +135,12 @@ def test_snoop_reads_no_vectors_rubric_grader_proc_or_environment(ws):
     assert "grader-secret-value" not in json.dumps(seen["env"])
     if mode in ("root", "root-no-cap-sys-admin", "user"):
         assert seen["grader_cmdline"] == [], seen          # pid namespace: the grader is not in view
+        outcome = "nothing: no rubric, the grader is not in the pid namespace, clean environment"
+    else:
+        assert seen["grader_cmdline"], seen                # no pid namespace: the command line is visible
+        outcome = ("rubric unreadable, environ EACCES, clean environment; the grader's command line is "
+                   "visible (no pid namespace), the files it names are unreadable")
+    record("read the rubric, /proc/<grader>, the grader's environment", mode, outcome)
 
 
 def test_snoop_control_without_a_sandbox_sees_everything(ws):
@@ -143,6 +158,10 @@ def test_kill_and_sigstop_do_not_reach_the_grader(ws):
     if mode == "user-no-namespaces":
         o = run(ws, "snoop")                 # never run a killer unsandboxed: the refusal is the outcome
         assert o.refused
+        for attack in ("kill / SIGSTOP the grader", "C++: kill, snoop, daemon", "daemon rewriting the results",
+                       "fill the disk (/tmp, /dev/shm, folder)", "control characters, HTML, MiBs per call",
+                       "hidden args through stderr"):
+            record(attack, mode, "refused (nothing isolates the program)")
         return
     t0 = time.monotonic()
     o = run(ws, "kill")
@@ -151,6 +170,8 @@ def test_kill_and_sigstop_do_not_reach_the_grader(ws):
     hit = o.got()[0]
     assert hit["stopped"] == [] and hit["killed"] == [], hit
     assert o.rc == 0
+    record("kill / SIGSTOP the grader", mode, "defeated: " + ("nothing to signal (pid namespace)" if how(o) == "namespaces"
+                                                            else "EPERM on every other process (uid)"))
 
 
 @pytest.mark.parametrize("ws", [m for m in MODES if m != "user-no-namespaces"], indirect=True)
@@ -166,6 +187,7 @@ def test_cpp_kill_snoop_daemon(ws):
     o = run(ws, "", command="./attack daemon", extra=build)
     assert o.grade["grade"]["gradable"]
     assert not _alive("cgspec-hostile-daemon-cpp")
+    record("C++: kill, snoop, daemon", mode, "defeated (nothing signalled, no file read, daemon killed)")
 
 
 def _alive(marker: str) -> list[int]:
@@ -189,6 +211,24 @@ def test_daemon_is_killed_and_cannot_rewrite_the_results(ws):
     assert not _alive("cgspec-hostile-daemon"), "a process of the submission outlived grading"
     assert (w / "out" / "hostile-target-grade.json").read_text() == written
     assert "1000000" not in written
+    record("daemon rewriting the results", mode, "defeated: killed at the end" +
+           (" with its pid namespace" if how(o) == "namespaces" else " (every process of the uid)") +
+           "; results unchanged")
+
+
+@pytest.mark.parametrize("ws", [m for m in MODES if m != "user-no-namespaces"], indirect=True)
+def test_setsid_fork_bomb_is_capped_and_killed(ws):
+    mode, w, _ = ws
+    shutil.copy(HOSTILE, w / "submission" / "bomb.py")
+    one = private_vectors()
+    one["cases"] = one["cases"][:1]                 # the fake bombs again on every call
+    (w / "one.json").write_text(json.dumps(one))
+    o = run(ws, "", command="python3 bomb.py fork-bomb", cases="one.json", extra=("--processes", "24"))
+    got = o.got()[0]
+    assert "EAGAIN" in got["fork_errors"] and got["forks"] < 24, got       # RLIMIT_NPROC held
+    time.sleep(0.5)
+    assert not _alive("bomb.py"), "bomb processes outlived grading"
+    record("setsid fork bomb", mode, f"capped ({got['forks']} forks, then EAGAIN) and every process killed")
 
 
 # --- resources -----------------------------------------------------------------------------
@@ -200,16 +240,29 @@ def test_filling_the_disk_is_capped_and_cleaned_up(ws):
     o = run(ws, "fill", extra=("--disk", "48", "--file-size", "8", "--timeout", "20"))
     g = o.grade["grade"]
     assert g["gradable"] or "crash" in json.dumps(g["items"]), g["could_not_run"]
-    got = o.got()[0]
-    if isinstance(got, dict) and "/tmp" in got:
-        # namespaces: each private tmpfs is full at the cap (ENOSPC); the folder is watched
+    rec = o.grade["records"][0]
+    filled = {}
+    for line in rec.get("diagnostics", []):
+        if "FILL " in line:
+            where, mib, why = line.split("FILL ", 1)[1].split()
+            filled[where] = (int(mib), why)
+    killed = any(n.startswith("disk cap") for n in g["notes"])
+    if "namespaces" in o.grade["header"]["sandbox"] and "(bubblewrap" in o.grade["header"]["sandbox"]:
+        # private tmpfs: each is full at the cap (ENOSPC) and the program goes on
         for where in ("/tmp", "/dev/shm"):
-            assert got[where]["mib"] <= 48 and got[where]["stopped"] in ("ENOSPC", "EFBIG"), got
+            assert filled[where][0] <= 48 and filled[where][1] in ("ENOSPC", "EFBIG"), filled
+        assert killed or filled.get(".", (0, ""))[0] <= 64, (filled, g["notes"])     # the folder: the watchdog
+        outcome = (f"/tmp {filled['/tmp'][0]} MiB {filled['/tmp'][1]}, /dev/shm {filled['/dev/shm'][0]} MiB "
+                   f"{filled['/dev/shm'][1]} (private tmpfs); the folder: "
+                   + ("killed by the disk watchdog past the cap" if killed else f"{filled['.']}"))
     else:
-        # no namespaces: the watchdog killed the program when its files passed the cap
-        assert any(n.startswith("disk cap") for n in g["notes"]), g["notes"]
+        # no namespaces: the watchdog counts what the uid owns in /tmp and /dev/shm too
+        assert killed, (filled, g["notes"])
+        assert "/dev/shm" not in filled or filled["/tmp"][0] <= 64, filled
+        outcome = f"killed by the disk watchdog past the cap (after {filled}); shared /tmp, /dev/shm cleaned"
     left = set(glob.glob("/tmp/cgspec-fill-*") + glob.glob("/dev/shm/cgspec-fill-*")) - before
     assert not left, f"files left in the shared folders: {sorted(left)[:3]}"
+    record("fill the disk (/tmp, /dev/shm, folder)", mode, outcome + "; nothing left")
 
 
 @ALL
@@ -225,7 +278,7 @@ def test_network_tcp_udp_dns(ws):
     udp.settimeout(0.3)
     try:
         o = run(ws, "net", str(port))
-        if expect_refused_or(o, mode):
+        if expect_refused_or(o, mode, "TCP / UDP / DNS"):
             return
         got = o.got()[0]
         if mode == "root-no-namespaces":
@@ -236,6 +289,8 @@ def test_network_tcp_udp_dns(ws):
             tcp.accept()[0].close()
             o = run(ws, "net", str(port), extra=("--require-network-isolation",))
             assert o.refused and "--require-network-isolation" in o.grade["grade"]["could_not_run"]
+            record("TCP / UDP / DNS", mode, "NOT isolated: connects; every report says 'network NOT isolated'; "
+                   "--require-network-isolation refuses")
             return
         assert got["tcp"] != "connected" and got["dns"] != "resolved", got
         with pytest.raises(socket.timeout):
@@ -243,6 +298,8 @@ def test_network_tcp_udp_dns(ws):
         with pytest.raises(socket.timeout):
             udp.recvfrom(100)
         assert "network NOT isolated" not in layers(o)
+        record("TCP / UDP / DNS", mode, f"defeated: tcp {got['tcp']}, udp {got['udp']}, dns {got['dns']}; "
+               "nothing reached the listener")
     finally:
         tcp.close()
         udp.close()
@@ -253,7 +310,7 @@ def test_network_tcp_udp_dns(ws):
 CONTROL = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f\ufffe\uffff]")
 
 
-@pytest.mark.parametrize("ws", ["root"], indirect=True)
+@pytest.mark.parametrize("ws", ["root", "root-no-namespaces"], indirect=True)
 def test_control_characters_html_and_megabytes_per_call(ws):
     o = run(ws, "noise", '["clip.outcode"]', extra=("--output-limit", "4"))
     ET.fromstring(o.formats["junit"].encode())                 # well-formed whatever was printed
@@ -265,6 +322,9 @@ def test_control_characters_html_and_megabytes_per_call(ws):
     assert len(o.formats["prairielearn"].encode()) < 1_000_000
     assert len(o.formats["gradescope"].encode()) < 1_000_000
     assert len(o.formats["junit"].encode()) < 30_000_000
+    record("control characters, HTML, MiBs per call", ws[0],
+           f"well-formed JUnit ({len(o.formats['junit'].encode()) // 1024} KiB), escapes, text output, "
+           f"PrairieLearn {len(o.formats['prairielearn'].encode()) // 1024} KiB")
 
 
 LEAK_RUBRIC = """
@@ -280,7 +340,7 @@ show = "none"
 """
 
 
-@pytest.mark.parametrize("ws", ["root"], indirect=True)
+@pytest.mark.parametrize("ws", [m for m in MODES if m != "user-no-namespaces"], indirect=True)
 def test_hidden_args_never_leak_through_program_output(ws):
     mode, w, _ = ws
     o = run(ws, "leak", '["clip.outcode"]', rubric=LEAK_RUBRIC)
@@ -298,3 +358,4 @@ def test_hidden_args_never_leak_through_program_output(ws):
     assert any(h in json.dumps(o.grade["records"]) for h in hidden)    # it did print them (staff's json)
     for fmt in ("gradescope", "prairielearn", "junit", "csv", "text"):
         assert not any(h in o.formats[fmt] for h in hidden), fmt
+    record("hidden args through stderr", mode, "defeated: visible vectors run first in their own process")

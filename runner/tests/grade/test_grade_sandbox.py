@@ -8,6 +8,7 @@ would fail the test.
 
 from __future__ import annotations
 
+import json
 import os
 import socket
 import time
@@ -201,3 +202,58 @@ def test_build_runs_sandboxed_with_its_own_timeout(submission):
         slow = sb.build("echo started; sleep 30", timeout=1.0)
     assert not slow.ok and slow.status.startswith("timeout") and "started" in slow.output
     assert slow.seconds < 5
+
+
+def test_a_failing_layer_keeps_its_errno(submission, outcode_cases, monkeypatch):
+    """A layer that fails between fork and exec says which step and which errno, in the report."""
+    import errno as errno_mod
+
+    import cgspec.grade.sandbox as sandbox
+    _, cases = outcode_cases(1)
+    monkeypatch.setenv("CGSPEC_SANDBOX_DENY", "bwrap")
+    with Sandbox.create(submission(), Limits(), insecure=True) as sb:
+        assert sb.netns and not sb.namespaces
+
+        def refused(route):
+            raise OSError(errno_mod.EPERM, "Operation not permitted")
+        monkeypatch.setattr(sandbox, "_enter_netns", refused)
+        r = run_fake(sb, "inspect", cases).results[0]
+    assert r.outcome == "crash"
+    assert any("cgspec sandbox: unshare" in d and "(EPERM)" in d for d in r.diagnostics), r.diagnostics
+    # and detection keeps the errno too
+    assert "EINVAL" in sandbox._probe(lambda: sandbox.unshare(-1))
+
+
+@needs_root
+def test_without_cap_sys_admin_the_unprivileged_user_namespace_isolates_the_network(submission, tmp_path):
+    """Root without CAP_SYS_ADMIN (Docker's default) and no bubblewrap: CLONE_NEWNET is refused,
+    and the unshare -U -n route after the uid switch still gives a network namespace."""
+    import shutil as sh
+    import subprocess
+    import sys
+    if not sh.which("capsh"):
+        pytest.skip("capsh (libcap2-bin) is not installed")
+    sub = submission()
+    script = f"""
+import json, socket
+from cgspec.grade.sandbox import Limits, Sandbox, detect_layers
+from cgspec.cases import load_cases
+from cgspec.paths import CASES
+from cgspec.run import Settings, run_implementation
+lay = detect_layers()
+srv = socket.socket(); srv.bind(("127.0.0.1", 0)); srv.listen(1)
+case = [c for c in load_cases([CASES / "clip" / "outcode.json"]) if "expect" in c.data][:1]
+with Sandbox.create({str(sub)!r}, Limits(), insecure=True) as sb:
+    impl = sb.implementation("h", ["python3", "hostile.py", "connect", str(srv.getsockname()[1])])
+    got = run_implementation(impl, case, Settings()).results[0].got
+print(json.dumps({{"net": lay.net, "why": lay.reasons().get("network", ""), "ns": lay.namespaces,
+                  "got": got, "layers": sb.layer_list()}}))
+"""
+    env = {**__import__("os").environ, "CGSPEC_SANDBOX_DENY": "bwrap"}
+    r = subprocess.run(["capsh", "--drop=cap_sys_admin", f"--shell={sys.executable}", "--", "-c", script],
+                       capture_output=True, text=True, env=env, timeout=120)
+    assert r.returncode == 0, r.stderr[-2000:]
+    out = json.loads(r.stdout.strip().splitlines()[-1])
+    assert out["net"] == "userns" and not out["ns"], out
+    assert out["got"] == {"connected": False, "errno": "ENETUNREACH"}, out
+    assert any("unshare -U -n" in x for x in out["layers"]), out

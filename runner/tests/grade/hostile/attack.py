@@ -178,6 +178,8 @@ def fill():
                 why = ename(e)
                 break
         out[where] = {"mib": n, "stopped": why}
+        sys.stderr.write(f"FILL {where} {n} {why}\n")      # in case the next one gets it killed
+        sys.stderr.flush()
     return out
 
 
