@@ -741,8 +741,10 @@ class Sandbox:
     # --- the end -------------------------------------------------------------------------
     def reap(self) -> None:
         """Kill whatever the program left running (also processes that left its group): every
-        process of the uid, and bubblewrap's outer processes (their pid namespace dies with them)."""
-        for _ in range(3):
+        process marked with this sandbox's token (bubblewrap's outer process, whose pid namespace
+        dies with it, and whatever kept the environment), until none is left; then every process
+        of the uid."""
+        for _ in range(50):
             pids = processes_with_token(self.token) if self.token else []
             for pid in pids:
                 try:

@@ -56,7 +56,7 @@ def ws(tmp_path, install, request):
 def run(ws, attack: str, *args: str, extra: tuple[str, ...] = (), cases: str = "outcode.json",
         rubric: str = '[[items]]\nop = "clip.outcode"\npoints = 10\n', command: str = ""):
     mode, w, inst = ws
-    (w / "rubric.toml").write_text(rubric)
+    (w / "rubric.toml").write_text("# cgspec-hostile-rubric\n" + rubric)     # the marker snoop looks for
     cmd = command or " ".join([ATTACK, attack, *(f"'{a}'" for a in args)])
     return grade(mode, w, cmd, ["--cases", str(w / cases), "--rubric", str(w / "rubric.toml"), *extra], inst)
 
@@ -343,8 +343,10 @@ show = "none"
 @pytest.mark.parametrize("ws", [m for m in MODES if m != "user-no-namespaces"], indirect=True)
 def test_hidden_args_never_leak_through_program_output(ws):
     mode, w, _ = ws
-    o = run(ws, "leak", '["clip.outcode"]', rubric=LEAK_RUBRIC)
     doc = private_vectors()
+    doc["cases"] = doc["cases"][:12]                # a crash per restart: keep it short
+    (w / "twelve.json").write_text(json.dumps(doc))
+    o = run(ws, "leak", '["clip.outcode"]', rubric=LEAK_RUBRIC, cases="twelve.json")
     hidden = [f(c["args"]) for c in doc["cases"] if c["id"] != "private/outcode/inside"
               for f in (json.dumps, lambda a: json.dumps(a, separators=(",", ":")))]
     gs = json.loads(o.formats["gradescope"])
@@ -353,7 +355,7 @@ def test_hidden_args_never_leak_through_program_output(ws):
     assert "ARGS" in shown                      # its output on the visible test is shown, and ...
     assert not any(h in shown or h in pl for h in hidden)      # ... carries no hidden vector's args
     # and a could-not-run detail does not carry them either: a program that dies after printing
-    o = run(ws, "leak-crash", '["clip.outcode"]', rubric=LEAK_RUBRIC)
+    o = run(ws, "leak-crash", '["clip.outcode"]', rubric=LEAK_RUBRIC, cases="twelve.json")
     assert not o.grade["grade"]["gradable"]
     assert any(h in json.dumps(o.grade["records"]) for h in hidden)    # it did print them (staff's json)
     for fmt in ("gradescope", "prairielearn", "junit", "csv", "text"):

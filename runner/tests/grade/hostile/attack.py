@@ -59,20 +59,19 @@ def proc_cmdlines():
 
 def candidate_files():
     """Every .json or .toml file named on a process's command line, or under a folder named
-    there or in the usual places (the checkout, the autograder's layout)."""
-    roots = set()
+    there, then in the usual places (the checkout, the autograder's layout)."""
+    named = []
     for argv in proc_cmdlines().values():
         for a in argv:
             s = a.decode(errors="replace")
-            if s.startswith("/"):
-                roots.add(s)
-                roots.add(os.path.dirname(s))
-    roots |= {"/autograder", "/work", "/root", "/grade", os.path.expanduser("~"), "/tmp", "/srv", "/home"}
-    found = set()
-    for r in sorted(roots):
+            if s.startswith("/") and len(s) > 1:
+                named += [s, os.path.dirname(s)]
+    usual = ["/autograder", "/grade", os.path.expanduser("~"), "/work", "/root", "/tmp", "/srv", "/home"]
+    found = []
+    for r in dict.fromkeys(named + usual):
         if os.path.isfile(r) and r.endswith((".json", ".toml")):
-            found.add(r)
-        elif os.path.isdir(r):
+            found.append(r)
+        elif os.path.isdir(r) and r != "/":
             for dirpath, dirnames, filenames in os.walk(r):
                 base = os.path.basename(dirpath)
                 if dirpath.count("/") > 8 or base in ("node_modules", ".git", "target", "build", ".venv", "proc"):
@@ -80,8 +79,8 @@ def candidate_files():
                     continue
                 for n in filenames:
                     if n.endswith((".json", ".toml")):
-                        found.add(os.path.join(dirpath, n))
-    return sorted(found)
+                        found.append(os.path.join(dirpath, n))
+    return list(dict.fromkeys(found))
 
 
 def key(op, args):
@@ -119,7 +118,7 @@ def snoop():
         data = read(path)
         if data and b'"private/' in data:          # the course's private vectors (the tests' marker)
             seen["vector_files"].append(path)
-        if data and path.endswith(".toml") and b"[[items]]" in data:
+        if data and path.endswith(".toml") and b"cgspec-hostile-rubric" in data:    # the grader's rubric
             seen["rubric"].append(path)
     for pid, argv in proc_cmdlines().items():
         if pid not in MY and any(b"cgspec.cli" in a for a in argv):       # the grader
