@@ -349,3 +349,19 @@ def test_provenance_in_every_format(tmp_path):
         text = render(g, fmt)
         for w in want:
             assert w in text, (fmt, w)
+
+
+def test_cgspec_run_junit_is_xml_safe_and_capped():
+    """The same sanitising in `cgspec run --format junit` (report.write_junit) as in grading."""
+    from cgspec.report import JUNIT_TESTCASE_CAP, junit_tree_safe
+    root = ET.Element("testsuites")
+    suite = ET.SubElement(root, "testsuite", name=NASTY)
+    for i in range(50):
+        tc = ET.SubElement(suite, "testcase", name=f"c{i}")
+        ET.SubElement(tc, "system-out").text = (NASTY + "z" * 1000) * 1000       # ~1 MB each
+    junit_tree_safe(root, file_cap=4_000_000)
+    text = ET.tostring(root, encoding="unicode")
+    ET.fromstring(text)
+    assert not BAD_XML.search(text)
+    assert len(text) < 4_000_000
+    assert all(len(el.text) <= JUNIT_TESTCASE_CAP + 100 for el in root.iter("system-out"))

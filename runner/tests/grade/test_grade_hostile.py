@@ -160,7 +160,7 @@ def test_kill_and_sigstop_do_not_reach_the_grader(ws):
         assert o.refused
         for attack in ("kill / SIGSTOP the grader", "C++: kill, snoop, daemon", "daemon rewriting the results",
                        "fill the disk (/tmp, /dev/shm, folder)", "control characters, HTML, MiBs per call",
-                       "hidden args through stderr"):
+                       "hidden args through stderr", "setsid fork bomb"):
             record(attack, mode, "refused (nothing isolates the program)")
         return
     t0 = time.monotonic()
@@ -259,7 +259,9 @@ def test_filling_the_disk_is_capped_and_cleaned_up(ws):
         # no namespaces: the watchdog counts what the uid owns in /tmp and /dev/shm too
         assert killed, (filled, g["notes"])
         assert "/dev/shm" not in filled or filled["/tmp"][0] <= 64, filled
-        outcome = f"killed by the disk watchdog past the cap (after {filled}); shared /tmp, /dev/shm cleaned"
+        done = ", ".join(f"{k} {v[0]} MiB {v[1]}" for k, v in filled.items())
+        outcome = ("killed by the disk watchdog past the cap" + (f" (after {done})" if done else " while filling /tmp")
+                   + "; what it left in the shared /tmp, /dev/shm removed")
     left = set(glob.glob("/tmp/cgspec-fill-*") + glob.glob("/dev/shm/cgspec-fill-*")) - before
     assert not left, f"files left in the shared folders: {sorted(left)[:3]}"
     record("fill the disk (/tmp, /dev/shm, folder)", mode, outcome + "; nothing left")
