@@ -34,6 +34,8 @@ def install():
     yield inst, why
     if inst is not None:
         shutil.rmtree(inst.base, ignore_errors=True)
+        if inst.private is not None:
+            shutil.rmtree(inst.private.base, ignore_errors=True)
 
 
 @pytest.fixture
