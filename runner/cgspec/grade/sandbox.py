@@ -512,6 +512,21 @@ class Sandbox:
                     sb.answers_readable = True
                     sb.notes.append(f"{ANSWERS_READABLE} (--insecure-same-user): {cause}")
         sb.root = Path(tempfile.mkdtemp(prefix="cgspec-sandbox-"))
+        try:
+            sb._populate(in_place, provide)
+        except BaseException:
+            shutil.rmtree(sb.root, ignore_errors=True)
+            raise
+        LIVE.add(sb)
+        if enabled:
+            sb._watch = threading.Thread(target=sb._disk_watchdog, daemon=True)
+            sb._watch.start()
+        return sb
+
+    def _populate(self, in_place: bool, provide: Sequence[Union[str, Path]]) -> None:
+        """The private folder: the submission copy, HOME, tmp, the provided lib, owned and moded."""
+        sb = self
+        assert sb.root is not None
         if in_place and sb.source is not None:
             sb.workdir = sb.source
         else:
@@ -543,11 +558,6 @@ class Sandbox:
         if in_place and sb.uid is not None and sb.source is not None:
             sb.notes.append("ran in place: the submission folder was made the sandbox user's")
         os.chmod(sb.root, 0o711)        # the uid can pass through, not list it
-        LIVE.add(sb)
-        if enabled:
-            sb._watch = threading.Thread(target=sb._disk_watchdog, daemon=True)
-            sb._watch.start()
-        return sb
 
     def _give(self, path: Path) -> None:
         """chown a tree to the sandbox uid, never following a symlink."""
