@@ -67,7 +67,7 @@ build-rust: apt-deps ## cargo build --release of impl-rust
 	$(CARGO) build --release --quiet --manifest-path $(RUST_MANIFEST)
 
 # --- tests ----------------------------------------------------------------------------
-test: test-python test-cpp test-rust validate vectors-check test-runner conformance test-properties fuzz-ci test-grade test-report ## what CI runs: every test below, installing what is missing
+test: test-python test-cpp test-rust validate vectors-check test-runner conformance test-properties fuzz-ci test-grade test-report grade-attacks ## what CI runs: every test below, installing what is missing
 
 test-python: venv ## pytest of impl-python (unit tests and every vector in-process)
 	$(PY) -m pytest -q impl-python/tests
@@ -163,22 +163,31 @@ fuzz-ppm-rust: fuzz-ppm-deps fuzz-ppm-seeds ## the Rust cargo-fuzz target
 # `make grade-demo`: the issue's "done when" through the cgspec command (build/grade-demo).
 # On a fresh Debian machine they install what they need: a JDK and Maven for the Java kit,
 # chromium and node for the report test, then `npm ci` in runner/tests/html.
+# The sandbox's namespaces come from bubblewrap; the hostile tests drop CAP_SYS_ADMIN with capsh
+# (libcap2-bin) and switch to nobody with setpriv (util-linux). `make grade-attacks` runs the
+# hostile submissions in every mode and prints the attacks x modes table of spec/grading.md.
 REPORT_DIR := build/report
 HTML_TEST  := runner/tests/html
+APT_PACKAGES += bubblewrap libcap2-bin
 
 GRADE_APT  := default-jdk-headless:javac maven:mvn
 REPORT_APT := chromium nodejs:node npm:npm
 
-.PHONY: test-grade test-report grade-demo grade-deps report-deps
+.PHONY: test-grade test-report grade-demo grade-deps report-deps grade-attacks
 
 grade-deps: apt-deps ## a JDK and Maven, for the Java starter kit
 	$(call apt_install,$(GRADE_APT))
 
-test-grade: venv build grade-deps ## the grading suite: rubrics, formats, sandbox limits, the four kits, the demo
+test-grade: venv build grade-deps ## the grading suite: rubrics, formats, sandbox layers, hostile submissions, platforms, kits, demo
 	CGSPEC_SLOW=1 $(PY) -m pytest -q runner/tests/grade
 
 grade-demo: venv build ## scaffold and grade a kit, the references and a broken program (build/grade-demo)
 	$(PY) -m cgspec.grade.demo build/grade-demo
+
+grade-attacks: venv grade-deps ## the hostile submissions in every mode, and the measured attacks x modes table
+	@mkdir -p build && rm -f build/grade-attacks.jsonl
+	CGSPEC_HOSTILE_MODES=all CGSPEC_HOSTILE_TABLE=$(CURDIR)/build/grade-attacks.jsonl $(PY) -m pytest -q runner/tests/grade/test_grade_hostile.py
+	@cd runner/tests/grade && $(CURDIR)/$(PY) hostile_modes.py $(CURDIR)/build/grade-attacks.jsonl
 
 report-deps: ## chromium, node and npm, then npm ci in runner/tests/html (playwright-core)
 	$(call apt_install,$(REPORT_APT))

@@ -4,6 +4,7 @@ the Python reference, a deliberately broken copy of it, and programs that cannot
 from __future__ import annotations
 
 import csv
+import re
 import io
 import json
 import time
@@ -62,7 +63,10 @@ def broken_submission(tmp_path: Path) -> tuple[Path, str]:
     sub.mkdir()
     (sub / "broken.py").write_text(BROKEN)
     py = commands.reference_python_command()
-    return sub, f"{py[0]} {py[1]} {py[2]} broken.py"
+    return sub, f"{py[0]} broken.py"
+
+
+CGREF = tuple(commands.reference_provides("python"))     # broken.py imports the reference
 
 
 def clip_grade(tmp_path, rubric_text=RUBRIC, **opts):
@@ -71,7 +75,7 @@ def clip_grade(tmp_path, rubric_text=RUBRIC, **opts):
     sub, command = broken_submission(tmp_path)
     files = case_files(CLIP)
     return grade_submission("broken", command, sub, load_cases(files), files, load_rubric(rpath),
-                            GradeOptions(**opts))
+                            GradeOptions(provide=CGREF, **opts))
 
 
 # --- rubrics ------------------------------------------------------------------------------
@@ -247,10 +251,11 @@ def test_could_not_run_gives_a_visible_zero_point_test_with_the_reason(tmp_path,
 
 
 def test_a_sandbox_refusal_still_writes_a_report(tmp_path, monkeypatch):
-    import cgspec.grade.sandbox as sandbox
-    monkeypatch.setattr(sandbox, "network_namespace_available", lambda: (False, "no namespaces here (test)"))
+    # no namespaces and no uid to switch to: the answers would be readable, so the grader refuses
+    monkeypatch.setenv("CGSPEC_SANDBOX_DENY", "namespaces,uid")
     g = _grade_command(tmp_path, "python3 crash.py")
-    assert not g.gradable and "--allow-network" in g.could_not_run
+    assert not g.gradable and "--insecure-same-user" in g.could_not_run
+    assert "answers readable by the program" in g.could_not_run
     assert gradescope(g)["tests"][0]["name"].startswith("could not run")
 
 
@@ -261,7 +266,8 @@ def test_cgspec_grade_writes_gradescope_results_inside_gradescope(tmp_path, monk
     target.parent.mkdir(parents=True)
     monkeypatch.setattr(commands, "GRADESCOPE_RESULTS", target)
     sub, command = broken_submission(tmp_path)
-    rc = cgspec_main(["grade", str(sub), "--impl", f"broken={command}", "--cases", str(CLIP[0]), "--quiet"])
+    rc = cgspec_main(["grade", str(sub), "--impl", f"broken={command}", "--provide", str(CGREF[0]),
+                      "--cases", str(CLIP[0]), "--quiet"])
     assert rc == 0
     doc = json.loads(target.read_text())
     assert doc["score"] == doc["extra_data"]["max_score"] > 0
@@ -276,7 +282,8 @@ def test_batch_grading_one_csv_row_per_submission_in_parallel(tmp_path):
     py = commands.reference_python_command()
     out = tmp_path / "grades.csv"
     t0 = time.monotonic()
-    rc = cgspec_main(["grade", str(root), "--batch", "--jobs", "3", "--impl", f"s={py[0]} {py[1]} {py[2]} broken.py",
+    rc = cgspec_main(["grade", str(root), "--batch", "--jobs", "3", "--impl", f"s={py[0]} broken.py",
+                      "--provide", str(CGREF[0]),
                       "--build", "sleep 2", "--cases", str(CLIP[1]), "--format", "csv", "--output", str(out),
                       "--reports", str(tmp_path / "reports"), "--report-format", "gradescope", "--quiet"])
     took = time.monotonic() - t0
@@ -291,3 +298,70 @@ def test_batch_grading_one_csv_row_per_submission_in_parallel(tmp_path):
         "alice.gradescope.json", "bob.gradescope.json", "carol.gradescope.json"}
     # three 2 s builds at once, not one after another
     assert took < 5.5, f"{took:.1f} s"
+
+
+# --- what the platforms accept, whatever the program printed --------------------------------
+
+NASTY = "<b>x</b>\x1b[31m\x00\x07\x0b\x0c\x1f\x7f\ufffe"
+BAD_XML = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ufffe\uffff]")
+
+
+def test_formats_survive_control_characters_and_megabytes_of_output(tmp_path):
+    g = clip_grade(tmp_path, rubric_text='[[items]]\nop = "clip.cohen_sutherland"\n')
+    bad = [r for r in g.results() if r.outcome != "pass"]
+    assert len(bad) > 50
+    for r in bad:                               # 40 MB of program output in all, every byte kind
+        r.diagnostics = [(NASTY + "y" * 2000)] * 400
+        r.note = NASTY
+    text = junit(g)
+    ET.fromstring(text.split("\n", 1)[1])       # well-formed
+    assert not BAD_XML.search(text)
+    assert "\\x1b" in text                      # the escape is kept, visibly
+    assert len(text.encode()) < 30_000_000      # GitLab's limit
+    pl = render(g, "prairielearn")
+    assert len(pl.encode()) < 1_000_000 and not BAD_XML.search(json.loads(pl)["tests"][0]["output"])
+    gs = json.loads(render(g, "gradescope"))
+    assert gs["output_format"] == "text" and gs["tests"][0]["output_format"] == "text"
+    assert not BAD_XML.search(gs["tests"][0]["output"]) and "<b>x</b>" in gs["tests"][0]["output"]   # text, not HTML
+    for fmt in ("csv", "text"):
+        assert not BAD_XML.search(render(g, fmt))
+
+
+def test_top_level_visibility_is_never_overridden_by_a_visible_test(tmp_path):
+    rubric = 'visibility = "after_due_date"\n[[items]]\nop = "clip.outcode"\nvisibility = "visible"\n' \
+             '[[items]]\nop = "clip.lb_rule"\nvisibility = "hidden"\n'
+    g = clip_grade(tmp_path, rubric)
+    doc = gradescope(g)
+    assert doc["visibility"] == "after_due_date" and doc["stdout_visibility"] == "hidden"
+    vis = {t["name"]: t["visibility"] for t in doc["tests"]}
+    assert vis == {"clip.outcode": "after_due_date", "clip.lb_rule": "hidden"}
+    # nothing is shown now, so PrairieLearn (which shows everything at once) shows scores only
+    assert all("args" not in t["output"] for t in prairielearn(g)["tests"])
+
+
+def test_provenance_in_every_format(tmp_path):
+    g = clip_grade(tmp_path, seed=11)
+    p = g.provenance
+    assert p["sandbox_layers"] and "rlimits" in p["sandbox"]
+    want = [p["runner_version"], p["vectors_sha256"], p["rubric_sha256"], "11", p["python"], p["started"], p["sandbox"]]
+    assert len(p["vectors_sha256"]) == 64
+    for fmt in ("gradescope", "prairielearn", "junit", "json", "csv"):
+        text = render(g, fmt)
+        for w in want:
+            assert w in text, (fmt, w)
+
+
+def test_cgspec_run_junit_is_xml_safe_and_capped():
+    """The same sanitising in `cgspec run --format junit` (report.write_junit) as in grading."""
+    from cgspec.report import JUNIT_TESTCASE_CAP, junit_tree_safe
+    root = ET.Element("testsuites")
+    suite = ET.SubElement(root, "testsuite", name=NASTY)
+    for i in range(50):
+        tc = ET.SubElement(suite, "testcase", name=f"c{i}")
+        ET.SubElement(tc, "system-out").text = (NASTY + "z" * 1000) * 1000       # ~1 MB each
+    junit_tree_safe(root, file_cap=4_000_000)
+    text = ET.tostring(root, encoding="unicode")
+    ET.fromstring(text)
+    assert not BAD_XML.search(text)
+    assert len(text) < 4_000_000
+    assert all(len(el.text) <= JUNIT_TESTCASE_CAP + 100 for el in root.iter("system-out"))

@@ -8,6 +8,7 @@ would fail the test.
 
 from __future__ import annotations
 
+import json
 import os
 import socket
 import time
@@ -38,9 +39,10 @@ def test_fork_bomb_hits_the_process_limit_and_is_cleaned_up(submission, outcode_
         assert got is not None, res.results[0].note
         assert "EAGAIN" in got["fork_errors"], got          # fork failed with EAGAIN: RLIMIT_NPROC held
         assert got["forks"] < 20, got                       # and well before the fake's own safety net (400)
-        # the session killed the process group; the bomb's setsid() children escaped it ...
-        escaped = processes_of(uid)
-        assert escaped, "expected bomb processes outside the killed process group"
+        if not sb.namespaces:
+            # the session killed the process group; the bomb's setsid() children escaped it ...
+            escaped = processes_of(uid)
+            assert escaped, "expected bomb processes outside the killed process group"
     finally:
         sb.close()
     # ... and closing the sandbox killed every process of the sandbox's uid
@@ -108,6 +110,7 @@ def test_cpu_limit_kills_a_spinner(submission, outcode_cases):
         t0 = time.monotonic()
         res = run_fake(sb, "spin", cases, settings=Settings(timeout=20.0, start_timeout=10.0))
         took = time.monotonic() - t0
+        sb.name_signals(res.results)
     r = res.results[0]
     assert r.outcome == "crash" and "SIGXCPU" in r.note, r.note
     assert took < 10
@@ -135,7 +138,8 @@ def test_network_connection_fails_inside_the_sandbox(submission, outcode_cases):
         with Sandbox.create(submission(), Limits()) as sb:       # no --allow-network: a namespace or a refusal
             assert sb.netns
             got = run_fake(sb, "connect", cases, param=str(port)).results[0].got
-        assert got == {"connected": False, "errno": "ENETUNREACH"}
+        # bubblewrap's namespace has its own loopback up (refused); unshare's has it down (unreachable)
+        assert got == {"connected": False, "errno": "ECONNREFUSED" if sb.namespaces else "ENETUNREACH"}
         with pytest.raises(socket.timeout):
             srv.accept()                                         # nothing reached the listener
         # control: the same fake, the same listener, no namespace
@@ -150,14 +154,14 @@ def test_network_connection_fails_inside_the_sandbox(submission, outcode_cases):
         srv.close()
 
 
-def test_without_a_namespace_the_sandbox_refuses_unless_allowed(monkeypatch, submission):
-    import cgspec.grade.sandbox as sandbox
-    monkeypatch.setattr(sandbox, "network_namespace_available", lambda: (False, "unshare failed (test)"))
-    with pytest.raises(SandboxError, match="--allow-network"):
-        Sandbox.create(submission(), Limits())
-    with Sandbox.create(submission(), Limits(), allow_network=True) as sb:
+def test_without_a_network_namespace_the_report_says_so_or_the_grader_refuses(monkeypatch, submission):
+    monkeypatch.setenv("CGSPEC_SANDBOX_DENY", "namespaces")
+    with pytest.raises(SandboxError, match="--require-network-isolation"):
+        Sandbox.create(submission(), Limits(), require_network_isolation=True, insecure=True)
+    with Sandbox.create(submission(), Limits(), insecure=True) as sb:
         assert not sb.netns
-        assert any("NOT isolated" in n for n in sb.describe()["notes"])
+        assert any("network NOT isolated" in n for n in sb.describe()["notes"])
+        assert "network NOT isolated" in sb.summary()
 
 
 @needs_root
@@ -173,15 +177,16 @@ def test_unprivileged_user_clean_environment_private_folder(submission, outcode_
         workdir = str(sb.workdir)
     assert got["uid"] == got["euid"] == got["gid"] != 0 and got["groups"] == []
     assert got["uid"] not in (0, 65534)                      # a dedicated uid, not root nor nobody
-    assert got["secret"] == "EACCES" and got["root_home"] == "EACCES"
+    # out of view (mount namespace) or unreadable (uid)
+    assert got["secret"] in ("ENOENT", "EACCES") and got["root_home"] in (None, "EACCES")
     assert got["cwd"] == workdir and workdir != str(sub)      # a private copy of the submission ...
     assert {"hostile.py", "notes.txt"} <= set(got["cwd_files"])
     assert got["write_cwd"] == "ok" and not (sub / "written-here").exists()   # ... the original untouched
     assert "CGSPEC_TEST_SECRET" not in got["env"]
-    assert set(got["env"]) == {"PATH", "HOME", "TMPDIR", "LANG", "LC_ALL", "CGSPEC_SANDBOX"}
+    assert set(got["env"]) - {"PWD"} == {"PATH", "HOME", "TMPDIR", "LANG", "LC_ALL", "CGSPEC_SANDBOX", "CGSPEC_LIB"}
     lim = got["limits"]
     assert lim["RLIMIT_AS"][0] == 1000 * 1024 * 1024 and lim["RLIMIT_CPU"][0] == 77
-    assert lim["RLIMIT_NPROC"][0] == 33 and lim["RLIMIT_FSIZE"][0] == 5 * 1024 * 1024
+    assert lim["RLIMIT_NPROC"][0] == 33 + 2 * sb.namespaces and lim["RLIMIT_FSIZE"][0] == 5 * 1024 * 1024
     assert lim["RLIMIT_CORE"] == [0, 0]                       # no core dumps
     assert got["interfaces"] == ["lo"]                        # the namespace has nothing but loopback
 
@@ -197,3 +202,58 @@ def test_build_runs_sandboxed_with_its_own_timeout(submission):
         slow = sb.build("echo started; sleep 30", timeout=1.0)
     assert not slow.ok and slow.status.startswith("timeout") and "started" in slow.output
     assert slow.seconds < 5
+
+
+def test_a_failing_layer_keeps_its_errno(submission, outcode_cases, monkeypatch):
+    """A layer that fails between fork and exec says which step and which errno, in the report."""
+    import errno as errno_mod
+
+    import cgspec.grade.sandbox as sandbox
+    _, cases = outcode_cases(1)
+    monkeypatch.setenv("CGSPEC_SANDBOX_DENY", "bwrap")
+    with Sandbox.create(submission(), Limits(), insecure=True) as sb:
+        assert sb.netns and not sb.namespaces
+
+        def refused(route):
+            raise OSError(errno_mod.EPERM, "Operation not permitted")
+        monkeypatch.setattr(sandbox, "_enter_netns", refused)
+        r = run_fake(sb, "inspect", cases).results[0]
+    assert r.outcome == "crash"
+    assert any("cgspec sandbox: unshare" in d and "(EPERM)" in d for d in r.diagnostics), r.diagnostics
+    # and detection keeps the errno too
+    assert "EINVAL" in sandbox._probe(lambda: sandbox.unshare(-1))
+
+
+@needs_root
+def test_without_cap_sys_admin_the_unprivileged_user_namespace_isolates_the_network(submission, tmp_path):
+    """Root without CAP_SYS_ADMIN (Docker's default) and no bubblewrap: CLONE_NEWNET is refused,
+    and the unshare -U -n route after the uid switch still gives a network namespace."""
+    import shutil as sh
+    import subprocess
+    import sys
+    if not sh.which("capsh"):
+        pytest.skip("capsh (libcap2-bin) is not installed")
+    sub = submission()
+    script = f"""
+import json, socket
+from cgspec.grade.sandbox import Limits, Sandbox, detect_layers
+from cgspec.cases import load_cases
+from cgspec.paths import CASES
+from cgspec.run import Settings, run_implementation
+lay = detect_layers()
+srv = socket.socket(); srv.bind(("127.0.0.1", 0)); srv.listen(1)
+case = [c for c in load_cases([CASES / "clip" / "outcode.json"]) if "expect" in c.data][:1]
+with Sandbox.create({str(sub)!r}, Limits(), insecure=True) as sb:
+    impl = sb.implementation("h", ["python3", "hostile.py", "connect", str(srv.getsockname()[1])])
+    got = run_implementation(impl, case, Settings()).results[0].got
+print(json.dumps({{"net": lay.net, "why": lay.reasons().get("network", ""), "ns": lay.namespaces,
+                  "got": got, "layers": sb.layer_list()}}))
+"""
+    env = {**__import__("os").environ, "CGSPEC_SANDBOX_DENY": "bwrap"}
+    r = subprocess.run(["capsh", "--drop=cap_sys_admin", f"--shell={sys.executable}", "--", "-c", script],
+                       capture_output=True, text=True, env=env, timeout=120)
+    assert r.returncode == 0, r.stderr[-2000:]
+    out = json.loads(r.stdout.strip().splitlines()[-1])
+    assert out["net"] == "userns" and not out["ns"], out
+    assert out["got"] == {"connected": False, "errno": "ENETUNREACH"}, out
+    assert any("unshare -U -n" in x for x in out["layers"]), out
