@@ -17,12 +17,13 @@ SUDO       := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 IMPLS      := --impl python --impl cpp --impl rust
 
 .PHONY: help setup apt-deps venv build build-cpp build-rust test test-python test-cpp test-rust \
-        test-runner test-properties validate conformance vectors vectors-check fuzz fuzz-ci clean
+        test-runner test-properties validate conformance vectors vectors-check fuzz fuzz-ci clean test-fma
 
 help:
 	@echo "make test         every language's tests, vector validation, runner tests, conformance"
 	@echo "make conformance  build the three implementations and print the op x implementation matrix"
 	@echo "make vectors      regenerate the oracle-generated vector files"
+	@echo "make test-fma     the C++ reference built with FMA contraction passes tolerant, fails strict on some"
 	@echo "make fuzz         long differential fuzzing and property runs (not part of make test)"
 	@echo "make clean        remove build output (keeps the venv)"
 
@@ -58,7 +59,7 @@ build-rust: apt-deps
 	$(CARGO) build --release --quiet --manifest-path $(RUST_MANIFEST)
 
 # --- tests ----------------------------------------------------------------------------
-test: test-python test-cpp test-rust validate vectors-check test-runner conformance test-properties fuzz-ci
+test: test-python test-cpp test-rust validate vectors-check test-runner conformance test-fma test-properties fuzz-ci
 
 test-python: venv
 	$(PY) -m pytest -q impl-python/tests
@@ -90,6 +91,28 @@ fuzz: venv build
 
 conformance: venv build
 	$(CGSPEC) run $(IMPLS) --quiet --max-failures 10
+
+# --- the tolerant level against an honest port (spec/numerics.md#levels) ----------------
+# The C++ reference built with fused multiply-add contraction on (-ffp-contract=fast -mfma
+# -mavx2, and -march=x86-64-v3 where the CPU has every v3 feature): a port that differs from
+# the references only by rounding. It must pass every vector at tolerant and fail strict on
+# some (else the build did not contract, and the check proves nothing).
+FMA_BUILD := build/cpp-fma
+X86_V3    := avx avx2 bmi1 bmi2 f16c fma abm movbe xsave
+
+test-fma: venv apt-deps ## C++ built with FMA contraction: passes every vector at tolerant, fails strict on some
+	@if ! grep -qw fma /proc/cpuinfo || ! grep -qw avx2 /proc/cpuinfo; then \
+	  echo "test-fma: SKIPPED: this CPU has no FMA/AVX2, so a contracted build cannot run here"; exit 0; fi; \
+	march=x86-64-v3; for f in $(X86_V3); do grep -qw $$f /proc/cpuinfo || march=; done; \
+	cmake -S impl-cpp -B $(FMA_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCGREF_FMA=ON \
+	  -DCGREF_FMA_MARCH="$$march" >/dev/null; \
+	cmake --build $(FMA_BUILD) -j2 --target cgref-driver >/dev/null; \
+	$(CGSPEC) run --impl "fma=$(FMA_BUILD)/cgref-driver" --level strict --quiet --format json \
+	  --output $(FMA_BUILD)/strict.json || [ $$? = 1 ]; \
+	fails=$$($(PY) -c 'import json,sys; print(sum(r["outcome"] != "pass" for r in json.load(open(sys.argv[1]))["records"]))' $(FMA_BUILD)/strict.json); \
+	echo "test-fma: -march=$${march:-default} build: $$fails vectors differ at strict (expected: the bits differ)"; \
+	[ "$$fails" -gt 0 ] || { echo "test-fma: the FMA build passes strict: it did not contract, so this proves nothing"; exit 1; }; \
+	$(CGSPEC) run --impl "fma=$(FMA_BUILD)/cgref-driver" --level tolerant --quiet --max-failures 20
 
 # --- vectors --------------------------------------------------------------------------
 VECTOR_AREAS := $(patsubst runner/cgspec/vectors/hand_%.py,%,$(wildcard runner/cgspec/vectors/hand_*.py))

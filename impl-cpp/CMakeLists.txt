@@ -14,7 +14,18 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 # -O2 only: no -ffast-math, no -march=native (spec/numerics.md#bit-exactness).
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 # No fused multiply-add contraction: a * b + c is two roundings.
-add_compile_options(-Wall -Wextra -Wpedantic -Werror -ffp-contract=off)
+# CGREF_FMA=ON builds the other way on purpose (`make test-fma`): a stand-in for an honest port
+# that rounds differently, which must pass every vector at the tolerant level (spec/numerics.md#levels).
+option(CGREF_FMA "Contract a * b + c into fused multiply-adds (-mfma -mavx2)" OFF)
+set(CGREF_FMA_MARCH "" CACHE STRING "With CGREF_FMA: a -march level as well, e.g. x86-64-v3")
+if(CGREF_FMA)
+  add_compile_options(-Wall -Wextra -Wpedantic -Werror -ffp-contract=fast -mfma -mavx2)
+  if(CGREF_FMA_MARCH)
+    add_compile_options(-march=${CGREF_FMA_MARCH})
+  endif()
+else()
+  add_compile_options(-Wall -Wextra -Wpedantic -Werror -ffp-contract=off)
+endif()
 
 get_filename_component(_cgspec_root "${CMAKE_SOURCE_DIR}/.." ABSOLUTE)
 set(CGSPEC_ROOT "${_cgspec_root}" CACHE PATH "The cgspec repository (spec/, cases/)")

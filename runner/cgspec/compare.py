@@ -58,8 +58,8 @@ def check_double(want: float, got: float, comparator: str) -> tuple[bool, str]:
         n = int(params)
         d = ulp_distance(want, got)
         return d <= n, "" if d <= n else f"{d} ulps apart, bound {n}"
-    if kind == "absrel":
-        a, r = (float(s) for s in params.split(":"))
+    if kind in ("absrel", "crossrel"):      # crossrel's scale is passed in as `want` terms (below)
+        a, r = (float(s) for s in params.split(":")[:2])
         err = abs(got - want)
         bound = max(a, r * abs(want))
         return err <= bound, "" if err <= bound else f"|error| {err:.3g} > {bound:.3g}"
@@ -71,9 +71,10 @@ def _fmt(path: str, key: str) -> str:
 
 
 class _Walker:
-    def __init__(self, level: str):
+    def __init__(self, level: str, context: Optional[dict[str, Any]] = None):
         self.level = level
         self.diffs: list[Diff] = []
+        self.context = context or {}    # the case's args, then the expected object's fields
 
     def node(self, want: Any, got: Any, node: dict[str, Any], cmp: str, path: str) -> None:
         cmp = node.get("compare", {}).get(self.level, cmp)
@@ -85,7 +86,9 @@ class _Walker:
             self.diffs.append(Diff(path, want, got, "exact", "got null"))
             return
         t = node.get("type")
-        if t == "number":
+        if cmp.startswith("crossrel:") and t == "vec3":
+            self.cross(want, got, cmp, path)
+        elif t == "number":
             self.number(want, got, cmp, path)
         elif t in ("point", "vec3"):
             n = 2 if t == "point" else 3
@@ -120,6 +123,32 @@ class _Walker:
             d = ulp_distance(w, g) if math.isfinite(w) and math.isfinite(g) else None
             self.diffs.append(Diff(path, want, got, cmp, reason, d))
 
+    def cross(self, want: Any, got: Any, cmp: str, path: str) -> None:
+        """`crossrel:A:R:u:v`: want is u x v; component i may be off by max(A, R * the size of its
+        two products |u_j v_k| + |u_k v_j|), not of their difference (spec/numerics.md#comparators)."""
+        _, a, r, u_name, v_name = cmp.split(":")
+        u, v = self.context.get(u_name), self.context.get(v_name)
+        if u is None or v is None:
+            raise ValueError(f"{cmp}: the case has no {u_name!r} or {v_name!r} to scale by")
+        if not (isinstance(got, list) and len(got) == 3 and isinstance(want, list) and len(want) == 3):
+            self.diffs.append(Diff(path, want, got, "exact", "array lengths differ"))
+            return
+        for i in range(3):
+            j, k = (i + 1) % 3, (i + 2) % 3
+            w, g = as_double(want[i]), as_double(got[i])
+            if w is None or g is None:
+                self.diffs.append(Diff(f"{path}[{i}]", want[i], got[i], cmp, "expected a number"))
+                continue
+            if not math.isfinite(g):
+                self.diffs.append(Diff(f"{path}[{i}]", want[i], got[i], cmp, "non-finite result"))
+                continue
+            scale = abs(float(u[j]) * float(v[k])) + abs(float(u[k]) * float(v[j]))
+            bound = max(float(a), float(r) * scale)
+            err = abs(g - w)
+            if not err <= bound:
+                self.diffs.append(Diff(f"{path}[{i}]", want[i], got[i], cmp,
+                                       f"|error| {err:.3g} > {bound:.3g}", ulp_distance(w, g)))
+
     def sequence(self, want: Any, got: Any, items: list[dict[str, Any]], cmp: str, path: str) -> None:
         if not isinstance(got, list) or not isinstance(want, list) or len(got) != len(want):
             self.diffs.append(Diff(path, want, got, "exact", "array lengths differ"))
@@ -145,8 +174,88 @@ class _Walker:
             self.diffs.append(Diff(path, want, got, "exact", "values differ"))
 
 
-def compare(want: Any, got: Any, result_node: dict[str, Any], level: str) -> list[Diff]:
-    """Differences between an expected value and a result under the level's comparators."""
-    w = _Walker(level)
+def compare(want: Any, got: Any, result_node: dict[str, Any], level: str,
+            args: Optional[dict[str, Any]] = None) -> list[Diff]:
+    """Differences between an expected value and a result under the level's comparators;
+    `args` (the case's arguments) are what a `crossrel` comparator may name besides the
+    expected object's own fields."""
+    context = dict(args or {})
+    if isinstance(want, dict):
+        context.update(want)
+    w = _Walker(level, context)
     w.node(want, got, result_node, catalogue().default_comparator(level), "")
     return w.diffs
+
+
+# --- the tolerant rule of clip.cohen_sutherland (spec/clip.md#cs-tolerant) ----------------
+
+def _close(a: Any, b: Any, cmp: str) -> bool:
+    return (isinstance(a, list) and isinstance(b, list) and len(a) == len(b) == 2
+            and all(as_double(x) is not None and as_double(y) is not None
+                    and check_double(as_double(x), as_double(y), cmp)[0] for x, y in zip(a, b)))
+
+
+def _replay(p0: Any, p1: Any, steps: Any, cmp: str) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """The steps that move their endpoint by more than the tolerance, and the final endpoints."""
+    at = {"p0": p0, "p1": p1}
+    kept = []
+    for s in steps if isinstance(steps, list) else []:
+        if not isinstance(s, dict) or s.get("endpoint") not in at:
+            kept.append(s)
+            continue
+        if not _close(at[s["endpoint"]], s.get("point"), cmp):
+            kept.append(s)
+        at[s["endpoint"]] = s.get("point")
+    return kept, at
+
+
+def _outside_bits(p: Any, w: dict[str, Any]) -> int:
+    """Which sides of the closed window p is strictly outside of (bit per side, any numbering)."""
+    x, y = float(p[0]), float(p[1])
+    return ((y > w["ymax"]) << 3) | ((y < w["ymin"]) << 2) | ((x > w["xmax"]) << 1) | (x < w["xmin"])
+
+
+def _same_steps(want: list, got: list, item: dict[str, Any], level: str, path: str) -> list[Diff]:
+    w = _Walker(level)
+    if len(want) != len(got):
+        return [Diff(path, want, got, "exact", "array lengths differ (after dropping steps within tolerance)")]
+    for i, (a, b) in enumerate(zip(want, got)):
+        w.node(a, b, item, catalogue().default_comparator(level), f"{path}[{i}]")
+    return w.diffs
+
+
+def cs_tolerant(want: Any, got: Any, node: dict[str, Any], args: dict[str, Any], level: str) -> list[Diff]:
+    """Differences left under spec/clip.md#cs-tolerant: steps that move an endpoint by no more
+    than the tolerance are dropped from both lists, and a touch (an accepted single point) may
+    be lost to a rejection whose endpoints the implementation's own steps left outside one side."""
+    if not (isinstance(want, dict) and isinstance(got, dict)) or "steps" not in want:
+        return compare(want, got, node, level, args)
+    fields = node.get("fields", {})
+    item = fields.get("steps", {}).get("items", {})
+    cmp = catalogue().default_comparator(level)
+    win = args["window"]
+    kept_w, at_w = _replay(args["p0"], args["p1"], want["steps"], cmp)
+    kept_g, at_g = _replay(args["p0"], args["p1"], got.get("steps"), cmp)
+    rest_want = {k: v for k, v in want.items() if k != "steps"}
+    if want.get("accepted") == got.get("accepted"):
+        return compare(rest_want, got, node, level, args) + _same_steps(kept_w, kept_g, item, level, "steps")
+
+    def touch_lost(acc: dict[str, Any], kept_acc: list, rej_at: dict[str, Any], kept_rej: list) -> bool:
+        """acc accepted a single point; the rejection's endpoints are outside one side, one of
+        them within the tolerance of that point; the rejection's steps begin the accepted ones."""
+        point = acc.get("p0")
+        return (_close(point, acc.get("p1"), cmp)
+                and all(isinstance(rej_at[e], list) and len(rej_at[e]) == 2 for e in ("p0", "p1"))
+                and (_outside_bits(rej_at["p0"], win) & _outside_bits(rej_at["p1"], win)) != 0
+                and any(_close(point, rej_at[e], cmp) for e in ("p0", "p1"))
+                and len(kept_rej) <= len(kept_acc)
+                and not _same_steps(kept_acc[:len(kept_rej)], kept_rej, item, level, "steps"))
+
+    if want.get("accepted") is True and got.get("accepted") is False and touch_lost(want, kept_w, at_g, kept_g):
+        return []
+    if want.get("accepted") is False and got.get("accepted") is True and touch_lost(got, kept_g, at_w, kept_w):
+        return []
+    return compare(want, got, node, level, args)
+
+
+TOLERANT_RULES = {"cs_tolerant": cs_tolerant}

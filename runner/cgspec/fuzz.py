@@ -70,7 +70,8 @@ def _nonfinite_inside(v: Any) -> bool:
     return False
 
 
-def disagreement(op: str, answers: dict[str, Answer], level: str) -> Optional[str]:
+def disagreement(op: str, answers: dict[str, Answer], level: str,
+                 args: Optional[dict[str, Any]] = None) -> Optional[str]:
     """Why these answers to one call are not acceptable together, or None."""
     for label, a in answers.items():
         if a.kind in ("crash", "timeout", "protocol-error"):
@@ -86,7 +87,7 @@ def disagreement(op: str, answers: dict[str, Answer], level: str) -> Optional[st
         if a.summary() != ref.summary():
             return f"{ref_label} answers {ref.summary()}, {label} answers {a.summary()}"
         if a.kind == "result":
-            diffs = compare(ref.value, a.value, node, level)
+            diffs = compare(ref.value, a.value, node, level, args)
             if diffs:
                 d = diffs[0]
                 return (f"{ref_label} and {label} differ at {d.path or 'value'}: {d.want!r} vs {d.got!r}"
@@ -108,7 +109,7 @@ def fuzz_op(op: str, clients: list[Client], examples: int, seed: int, level: str
             out.compared += 1
         if any(a.kind == "result" for a in answers.values()):
             out.results += 1
-        problem = disagreement(op, answers, level)
+        problem = disagreement(op, answers, level, args)
         if problem:
             raise Disagreement(problem, args, answers)
 

@@ -10,7 +10,7 @@ from typing import Any, Callable, Optional
 
 from .cases import Case
 from .catalogue import Catalogue, catalogue
-from .compare import Diff, compare
+from .compare import TOLERANT_RULES, Diff, compare
 from .session import Diagnostics, Process, await_reply, greet
 
 OUTCOMES = ("pass", "acceptable", "fail", "error-mismatch", "unsupported", "crash", "timeout", "protocol-error")
@@ -83,12 +83,15 @@ def judge(case: Case, reply: dict[str, Any], level: str, cat: Catalogue) -> tupl
     if kind == "error":
         return "error-mismatch", [], f"expected a result, got error {reply['code']!r}: {reply.get('message', '')}"
     node = cat.ops[case.op].result if case.op in cat.ops else {}
-    diffs = compare(data["expect"], reply["value"], node, level)
+    diffs = compare(data["expect"], reply["value"], node, level, case.args)
     if not diffs:
         return "pass", [], ""
     if level == "tolerant":
+        rule = node.get("tolerant_rule")
+        if rule and not TOLERANT_RULES[rule](data["expect"], reply["value"], node, case.args, level):
+            return "acceptable", diffs, f"within the op's tolerant rule ({rule}: {cat.ops[case.op].spec}-tolerant)"
         for alt in data.get("acceptable", []):
-            if not compare(alt, reply["value"], node, level):
+            if not compare(alt, reply["value"], node, level, case.args):
                 return "acceptable", diffs, "matches an alternative listed in `acceptable`"
     return "fail", diffs, ""
 

@@ -562,6 +562,24 @@ def exact_bary(a, b, c, p) -> tuple[Fraction, Fraction, Fraction] | None:
     return (1 - beta - gamma, beta, gamma)
 
 
+def triangle_arithmetic_exact(a, b, c, p) -> bool:
+    """Whether every operation of op_triangle up to beta's and gamma's numerators is exact, so
+    that no other order or fused multiply-add can change them (a weight computed as 0 is then
+    0 in every honest port; otherwise an exact 0, at a vertex, may come out as +-1e-17)."""
+    A, B, C, P = ([Fraction(x) for x in v] for v in (a, b, c, p))
+    v = [[B[i] - A[i] for i in range(3)], [C[i] - A[i] for i in range(3)], [P[i] - A[i] for i in range(3)]]
+    if any(Fraction(float(x)) != x for w in v for x in w):
+        return False
+    terms = [x * y for i, j in ((0, 0), (0, 1), (1, 1), (2, 0), (2, 1)) for x, y in zip(v[i], v[j])]
+    if any(Fraction(float(t)) != t for t in terms):
+        return False
+    dot = lambda x, y: sum(x[i] * y[i] for i in range(3))  # noqa: E731
+    d00, d01, d11, d20, d21 = dot(v[0], v[0]), dot(v[0], v[1]), dot(v[1], v[1]), dot(v[2], v[0]), dot(v[2], v[1])
+    parts = [d00, d01, d11, d20, d21, d00 * d11, d01 * d01, d11 * d20, d01 * d21, d00 * d21, d01 * d20,
+             d11 * d20 - d01 * d21, d00 * d21 - d01 * d20]
+    return all(Fraction(float(x)) == x for x in parts)
+
+
 def exact_inside(a, b, c, p) -> bool | None:
     bc = exact_bary(a, b, c, p)
     return None if bc is None else all(x >= 0 for x in bc)

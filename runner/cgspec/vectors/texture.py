@@ -296,9 +296,10 @@ def _acceptable(op: str, args: dict[str, Any], value: Any) -> list | None:
             return None
         exact_inside = all(w >= 0 for w in bary)
         # the inside test hangs on a rounding where an exact weight is within 1e-12 of 0,
-        # unless it is exactly 0 and the pipeline computed it exactly (a vertex, an
-        # edge point with exact arithmetic): no rounding is involved there
-        near_edge = any(abs(w) <= NEAR and not (w == 0 and got == 0)
+        # exactly 0 included (P at a vertex: the pinned order cancels to 0, a fused
+        # multiply-add leaves +-1e-17), unless every operation is exact in any order
+        exact = O.triangle_arithmetic_exact(args["a"], args["b"], args["c"], args["p"])
+        near_edge = any(abs(w) <= NEAR and not (w == 0 and got == 0 and exact)
                         for w, got in zip(bary, value["bary"]))
         if exact_inside != value["inside"] or near_edge:
             return [dict(value, inside=not value["inside"])]
