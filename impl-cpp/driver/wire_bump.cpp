@@ -131,7 +131,12 @@ void register_bump_ops(OpTable &ops) {
         Vec3 dv = vector3(a, "dv");
         double bu = number(a, "bu");
         double bv = number(a, "bv");
-        return encode(apply(n, du, dv, bu, bv));
+        // `form` is optional (spec/bump.md#apply-lecture): absent means "spec".
+        std::string form = a.is_object() && !a.contains("form")
+                               ? std::string("spec")
+                               : enumeration(a, "form", {"spec", "lecture"});
+        return encode(form == "lecture" ? apply_lecture(n, du, dv, bu, bv)
+                                        : apply(n, du, dv, bu, bv));
     };
     ops["bump.image_gradient"] = [](const json &a) {
         Image img = image(a, "image");

@@ -447,6 +447,17 @@ Vec3 apply(const Vec3 &n, const Vec3 &du, const Vec3 &dv, double bu, double bv) 
     return unit(p, "n + D");
 }
 
+// spec/bump.md#apply-lecture
+Vec3 apply_lecture(const Vec3 &n, const Vec3 &du, const Vec3 &dv, double bu, double bv) {
+    check_vec(n, "n");
+    check_vec(du, "du");
+    check_vec(dv, "dv");
+    check_num(bu, "bu");
+    check_num(bv, "bv");
+    Vec3 d = fin({bu * du.x - bv * dv.x, bu * du.y - bv * dv.y, bu * du.z - bv * dv.z}, "D");
+    return fin({n.x + d.x, n.y + d.y, n.z + d.z}, "N + D");
+}
+
 // spec/bump.md#image-gradient
 ImageGradient image_gradient(const Image &image, int64_t u, int64_t v, double scale, Edge edge) {
     check_image(image);

@@ -455,6 +455,22 @@ def apply(n: Vec3, du: Vec3, dv: Vec3, bu: float, bv: float) -> Vec3:
     return unit(p, "n + D")
 
 
+APPLY_FORMS = ("spec", "lecture")
+
+
+# spec/bump.md#apply-lecture -------------------------------------------------------------
+
+def apply_lecture(n: Vec3, du: Vec3, dv: Vec3, bu: float, bv: float) -> Vec3:
+    """The slides' own N' = N + Bu Du - Bv Dv, on the vectors as given, not normalised."""
+    _check_vec(n, "n")
+    _check_vec(du, "du")
+    _check_vec(dv, "dv")
+    _check_num(bu, "bu")
+    _check_num(bv, "bv")
+    d = fin(tuple(bu * du[k] - bv * dv[k] for k in range(3)), "D")
+    return fin((n[0] + d[0], n[1] + d[1], n[2] + d[2]), "N + D")
+
+
 # spec/bump.md#image-gradient ------------------------------------------------------------
 
 @dataclass

@@ -519,6 +519,8 @@ def args_for(op: str, nonfinite: bool = False) -> st.SearchStrategy[dict[str, An
         s = OP_STRATEGIES[op](nonfinite)
     else:
         spec = catalogue().ops[op]
-        s = st.fixed_dictionaries({k: from_type(v, nonfinite) for k, v in spec.args.items()})
+        s = st.fixed_dictionaries(
+            {k: from_type(v, nonfinite) for k, v in spec.args.items() if not v.get("optional")},
+            optional={k: from_type(v, nonfinite) for k, v in spec.args.items() if v.get("optional")})
     s = s.map(_encode)
     return s if nonfinite else s.filter(lambda a: not _has_nonfinite(a))

@@ -62,7 +62,7 @@ def type_schema(node: dict[str, Any], result: bool) -> dict[str, Any]:
 
 
 def args_schema(op_args: dict[str, Any]) -> dict[str, Any]:
-    return {"type": "object", "required": list(op_args),
+    return {"type": "object", "required": [k for k, v in op_args.items() if not v.get("optional")],
             "properties": {k: type_schema(v, result=False) for k, v in op_args.items()}}
 
 

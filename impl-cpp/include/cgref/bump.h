@@ -152,6 +152,11 @@ Bump pattern(Pattern name, double uu, double vv);
 
 Vec3 apply(const Vec3 &n, const Vec3 &du, const Vec3 &dv, double bu, double bv);
 
+// --- spec/bump.md#apply-lecture ---
+
+// The slides' own N' = N + Bu Du - Bv Dv on the vectors as given, not normalised.
+Vec3 apply_lecture(const Vec3 &n, const Vec3 &du, const Vec3 &dv, double bu, double bv);
+
 // --- spec/bump.md#image-gradient ---
 
 struct ImageGradient {

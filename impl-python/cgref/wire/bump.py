@@ -6,7 +6,7 @@ from typing import Any
 
 from .. import bump
 from ..errors import invalid
-from .codec import arg, as_number, enum, image, integer, number, vec3
+from .codec import arg, as_number, enum, image, integer, number, optional_enum, vec3
 
 
 def _params(a: dict[str, Any]) -> tuple[str, dict[str, float]]:
@@ -24,6 +24,14 @@ def _frame(a: dict[str, Any]) -> bump.Frame:
     return bump.frame(surface, number(a, "x"), number(a, "y"), params)
 
 
+def _apply(a: dict[str, Any]) -> Any:
+    """`form` is optional and checked last, in argument order (spec/bump.md#apply-lecture)."""
+    vecs = (vec3(a, "n"), vec3(a, "du"), vec3(a, "dv"))
+    nums = (number(a, "bu"), number(a, "bv"))
+    form = optional_enum(a, "form", bump.APPLY_FORMS, "spec")
+    return (bump.apply_lecture if form == "lecture" else bump.apply)(*vecs, *nums)
+
+
 OPS = {
     "bump.blinn_normal": lambda a: bump.blinn_normal(
         vec3(a, "pu"), vec3(a, "pv"), number(a, "bu"), number(a, "bv"),
@@ -34,8 +42,7 @@ OPS = {
     "bump.frame": _frame,
     "bump.pattern": lambda a: bump.pattern(
         enum(a, "name", bump.PATTERNS), number(a, "uu"), number(a, "vv")),
-    "bump.apply": lambda a: bump.apply(
-        vec3(a, "n"), vec3(a, "du"), vec3(a, "dv"), number(a, "bu"), number(a, "bv")),
+    "bump.apply": _apply,
     "bump.image_gradient": lambda a: bump.image_gradient(
         image(a, "image"), integer(a, "u"), integer(a, "v"), number(a, "scale"),
         enum(a, "edge", bump.EDGES)),

@@ -109,6 +109,11 @@ def enum(args: dict[str, Any], name: str, allowed: tuple[str, ...]) -> str:
     return as_enum(arg(args, name), allowed, name)
 
 
+def optional_enum(args: dict[str, Any], name: str, allowed: tuple[str, ...], default: str) -> str:
+    """An optional enum argument (spec/numerics.md#numbers-in-json): absent means the default."""
+    return default if isinstance(args, dict) and name not in args else enum(args, name, allowed)
+
+
 def encode(value: Any) -> Any:
     """Library value -> JSON value: dataclasses to objects, tuples to arrays, non-finite to strings."""
     if dataclasses.is_dataclass(value) and not isinstance(value, type):

@@ -768,6 +768,20 @@ pub fn apply(n: Vec3, du: Vec3, dv: Vec3, bu: f64, bv: f64) -> Result<Vec3> {
     unit(p, "n + D")
 }
 
+// spec/bump.md#apply-lecture
+
+/// The slides' own N' = N + Bu·Du − Bv·Dv on the vectors as given, not normalised
+/// (spec/bump.md#apply-lecture).
+pub fn apply_lecture(n: Vec3, du: Vec3, dv: Vec3, bu: f64, bv: f64) -> Result<Vec3> {
+    check_vec(n, "n")?;
+    check_vec(du, "du")?;
+    check_vec(dv, "dv")?;
+    check_num(bu, "bu")?;
+    check_num(bv, "bv")?;
+    let d = fin(Vec3::new(bu * du.x - bv * dv.x, bu * du.y - bv * dv.y, bu * du.z - bv * dv.z), "D")?;
+    fin(Vec3::new(n.x + d.x, n.y + d.y, n.z + d.z), "N + D")
+}
+
 // spec/bump.md#image-gradient
 
 /// How `bump.image_gradient` extends the image past its border.

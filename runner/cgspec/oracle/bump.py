@@ -440,6 +440,48 @@ def apply(n, du, dv, bu, bv):
     return v_unit(p, "n + D")
 
 
+def apply_lecture(n, du, dv, bu, bv):
+    """The slides' N' = N + Bu Du - Bv Dv on the vectors as given (spec/bump.md#apply-lecture)."""
+    n = _need_vec(n, "n"); du = _need_vec(du, "du"); dv = _need_vec(dv, "dv")
+    bu = _need_num(bu, "bu"); bv = _need_num(bv, "bv")
+    d = check_fin(tuple(f_sub(f_mul(bu, du[k]), f_mul(bv, dv[k])) for k in range(3)), "D")
+    return check_fin(tuple(f_add(n[k], d[k]) for k in range(3)), "N + D")
+
+
+def lecture_tilt_cosines(surface: str, x: float, y: float, params: dict | None = None) -> dict:
+    """The slides' combination N + Bu Du - Bv Dv with the code's N (the outward unit normal) and
+    its Du, Dv, against the true normal of P + eps*B*n, one gradient direction at a time (B =
+    eps*(uu - uu0), then eps*(vv - vv0)), and both together: the cosine between the two tilts
+    (N'/|N'| - n), and |tilt| / |true tilt|. Also the same with + Bv Dv, the combination the
+    old errata assumed, and how far Du, Dv are from unit(A), unit(B) (A = N x Pv, B = N x Pu,
+    N = Pu x Pv)."""
+    params = params or {}
+    fr = frame(surface, x, y, params)
+    out: dict = {}
+    with mpmath.workdps(MP_DPS):
+        pu, pv = [mp(c) for c in fr["du"]], [mp(c) for c in fr["dv"]]
+        N = mp_cross(pu, pv)
+        out["du_vs_unit_a"] = max_abs_diff(mp_unit(mp_cross(N, pv)), fr["lecture_du"])
+        out["dv_vs_unit_b"] = max_abs_diff(mp_unit(mp_cross(N, pu)), fr["lecture_dv"])
+        u0, v0 = mp(fr["uu"]), mp(fr["vv"])
+        P = mp_surface(surface, params)
+        sign = HANDEDNESS[surface]
+        nfield = mp_outward_normal(P, sign)
+        n = [mp(c) for c in fr["n"]]
+        eps = mp(2) ** -30
+        for label, (gu, gv) in (("u", (1, 0)), ("v", (0, 1)), ("uv", (1, 1))):
+            q = displaced_normal(P, lambda u, v: gu * (u - u0) + gv * (v - v0), nfield, u0, v0, False, eps)
+            true = [c - m for c, m in zip((sign * c for c in mp_unit(q)), n)]
+            for key, s_v in (("minus", -1), ("plus", 1)):
+                np_ = [n[k] + eps * gu * mp(fr["lecture_du"][k]) + s_v * eps * gv * mp(fr["lecture_dv"][k])
+                       for k in range(3)]
+                tilt = [c - m for c, m in zip(mp_unit(np_), n)]
+                cos = mp_dot(tilt, true) / mpmath.sqrt(mp_dot(tilt, tilt) * mp_dot(true, true))
+                out[f"cos_{key}_{label}"] = float(cos)
+                out[f"ratio_{key}_{label}"] = float(mpmath.sqrt(mp_dot(tilt, tilt) / mp_dot(true, true)))
+    return out
+
+
 def image_gradient(image, u, v, scale, edge) -> dict:
     img = _need_image(image)
     for val, nm in ((u, "u"), (v, "v")):
@@ -897,8 +939,13 @@ def call(op: str, args: dict) -> Any:
     elif op == "bump.pattern":
         r = pattern(_str(args, "name"), _num(_get(args, "uu"), "uu"), _num(_get(args, "vv"), "vv"))
     elif op == "bump.apply":
-        r = apply(_vec(args, "n"), _vec(args, "du"), _vec(args, "dv"), _num(_get(args, "bu"), "bu"),
-                  _num(_get(args, "bv"), "bv"))
+        form = _str(args, "form") if isinstance(args, dict) and "form" in args else "spec"
+        fn = {"spec": apply, "lecture": apply_lecture}.get(form)
+        vecs = (_vec(args, "n"), _vec(args, "du"), _vec(args, "dv"))
+        nums = (_num(_get(args, "bu"), "bu"), _num(_get(args, "bv"), "bv"))
+        if fn is None:
+            raise SpecError("invalid_argument", "form")
+        r = fn(*vecs, *nums)
     elif op == "bump.image_gradient":
         r = image_gradient(_get(args, "image"), _int(args, "u"), _int(args, "v"),
                            _num(_get(args, "scale"), "scale"), _str(args, "edge"))

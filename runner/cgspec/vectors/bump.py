@@ -250,6 +250,29 @@ def apply_oracle() -> list[dict[str, Any]]:
                 "bv": _messy(rng)}
         out.append(oracle_case(f"apply/random-{i:03d}", "bump.apply on arbitrary vectors.",
                                ["random"], args, "bump.apply", f"seed {seed + 1}, draw {i}."))
+    # form lecture on the frames the lecture has code for (plane, sphere), with its own Du, Dv;
+    # each sample's tilt is checked against the finite-difference normal of P + eps*B*n
+    n_lecture = 0
+    for s in frame_samples(seed + 2, 400):
+        fr, pt = s["frame"], s["pat"]
+        if s["surface"] not in ("plane", "sphere") or fr["lecture_du"] is None:
+            continue
+        cos = O.lecture_tilt_cosines(s["surface"], s["x"], s["y"])
+        if min(cos["cos_minus_u"], cos["cos_minus_v"]) < 1 - 1e-9:
+            raise AssertionError(f"the slides' combination does not raise along n at {s}: {cos}")
+        args = {"n": fr["n"], "du": fr["lecture_du"], "dv": fr["lecture_dv"], "bu": pt["bu"],
+                "bv": pt["bv"], "form": "lecture"}
+        out.append(oracle_case(
+            f"apply/lecture-{s['surface']}-{s['pattern'].replace('_', '-')}-{s['i']:03d}",
+            f"The slides' N + Bu Du - Bv Dv on the {s['surface']} frame's n and lecture Du, Dv, "
+            f"with the {s['pattern']} pattern's gradient.", ["frame-derived", "lecture", "form"], args,
+            "bump.apply", _where(s, seed + 2) + ". Finite differences (the oracle's lecture_tilt_cosines): "
+            f"the tilt has cosine {cos['cos_minus_u']:.6f} (uu) and {cos['cos_minus_v']:.6f} (vv) with the "
+            f"true normal's of P + eps*B*n, and is {cos['ratio_minus_u']:.4f} and "
+            f"{cos['ratio_minus_v']:.4f} times as strong (the unit tangents drop the metric, erratum 6)."))
+        n_lecture += 1
+        if n_lecture == 30:
+            break
     return out
 
 

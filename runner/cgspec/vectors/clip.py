@@ -87,6 +87,7 @@ NOTES: dict[str, str] = {
     "grid": "Oracle case: integer or half/quarter-integer grid segment: ties, edges, corners and zero-width windows are common.",
     "boundary-heavy": "Oracle case: endpoints exactly on edges and corners or a few ulps off them, segments through a corner +- 1 ulp, segments nearly along an edge.",
     "knife-edge": "The spec pipeline's discrete outcome (accept or reject) differs from the exact geometry's, on a single rounding: expect holds the pipeline's result, acceptable the exact one (rounded to nearest).",
+    "worked-example": "A worked example of spec/clip.md's prose (#lb-endpoint, #knife-edges), as a vector, for both algorithms.",
     "lb-unclipped-clamped": "An endpoint Liang-Barsky leaves unclipped (t rounded to exactly 0 or 1) lies outside the window; spec/clip.md#lb-endpoint clamps it onto the border, so accepted results stay in the closed window.",
 }
 

@@ -1185,6 +1185,45 @@ APPLY = [
          {"du": X, "dv": Y, "bu": 0.0, "bv": 0.0}, error="invalid_argument", derivation="n is missing."),
     hand("apply/string-n", "n is not an array.", ["bad-input"], ap("up", X, Y, 0.0, 0.0),
          error="invalid_argument", derivation="n must be a 3-vector."),
+    # form "lecture": the slides' N' = N + Bu Du - Bv Dv (spec/bump.md#apply-lecture)
+    hand("apply/form-spec-explicit", "form \"spec\" is the default: the same as apply/plane-bu.",
+         ["plane", "form"], dict(ap(Z, X, Y, 0.75, 0.0), form="spec"), expect=[-0.6, 0.0, 0.8],
+         derivation="As apply/plane-bu: p = (-0.75, 0, 1), |p| = 1.25, unit = (-0.6, 0, 0.8)."),
+    hand("apply/lecture-plane", "The slides' plane code: N = (0,0,1), Du = (-1,0,0), Dv = (0,1,0) "
+         "and N' = N + Bu Du - Bv Dv = (-Bu, -Bv, 1), the normal of z = Bu x + Bv y: a raise in "
+         "both directions.", ["plane", "lecture", "form"],
+         dict(ap(Z, [-1.0, 0.0, 0.0], Y, 0.75, 0.5), form="lecture"), expect=[-0.75, -0.5, 1.0],
+         derivation="d = (0.75*-1 - 0.5*0, 0.75*0 - 0.5*1, 0.75*0 - 0.5*0) = (-0.75 - 0, 0 - 0.5, "
+         "0 - 0) = (-0.75, -0.5, 0); N' = (0 + -0.75, 0 + -0.5, 1 + 0) = (-0.75, -0.5, 1). Not "
+         "normalised: the slides add D and stop."),
+    hand("apply/lecture-plane-flat", "No bump, form lecture: N comes back, zero signs by IEEE.",
+         ["plane", "lecture", "zero-sign", "form"],
+         dict(ap(Z, [-1.0, 0.0, 0.0], Y, 0.0, 0.0), form="lecture"), expect=[0.0, 0.0, 1.0],
+         derivation="d = (0*-1 - 0*0, 0*0 - 0*1, 0*0 - 0*0) = (-0 - 0, 0 - 0, 0 - 0) = (-0, 0, 0); "
+         "N' = (0 + -0, 0 + 0, 1 + 0) = (0, 0, 1): 0.0 + -0.0 is +0.0."),
+    hand("apply/lecture-not-normalised", "Form lecture adds D to N as given: n = (0,0,2) stays "
+         "length 2, and du, dv are not orthonormalised.", ["lecture", "form"],
+         dict(ap([0.0, 0.0, 2.0], [2.0, 0.0, 0.0], [1.0, 1.0, 0.0], 0.5, 0.25), form="lecture"),
+         expect=[0.75, -0.25, 2.0],
+         derivation="d = (0.5*2 - 0.25*1, 0.5*0 - 0.25*1, 0.5*0 - 0.25*0) = (1 - 0.25, 0 - 0.25, "
+         "0 - 0) = (0.75, -0.25, 0); N' = (0 + 0.75, 0 + -0.25, 2 + 0) = (0.75, -0.25, 2)."),
+    hand("apply/lecture-degenerate-frame-ok", "Form lecture divides by nothing: a zero n and "
+         "parallel du, dv (degenerate for form spec) are added as given.", ["lecture", "form"],
+         dict(ap(O3, X, X, 1.0, 1.0), form="lecture"), expect=[0.0, 0.0, 0.0],
+         derivation="d = (1*1 - 1*1, 1*0 - 1*0, 1*0 - 1*0) = (0, 0, 0); N' = (0 + 0, 0 + 0, 0 + 0)."),
+    hand("apply/lecture-overflow", "Form lecture: N + D overflows.", ["lecture", "overflow", "form"],
+         dict(ap([1e308, 0.0, 1.0], [1e308, 0.0, 0.0], Y, 1.0, 0.0), form="lecture"),
+         error="out_of_range", derivation="d.x = 1e308*1 - 0*0 = 1e308; N'.x = 1e308 + 1e308 = inf."),
+    hand("apply/lecture-nan-bv", "Form lecture validates like form spec.", ["lecture", "bad-input", "form"],
+         dict(ap(Z, X, Y, 0.0, NAN), form="lecture"), error="invalid_argument",
+         derivation="bv must be finite."),
+    hand("apply/unknown-form", "form is an enum: spec or lecture.", ["bad-input", "form"],
+         dict(ap(Z, X, Y, 0.0, 0.0), form="blinn"), error="invalid_argument",
+         derivation="'blinn' is not a form."),
+    hand("apply/bad-input-before-form", "Arguments are checked in order: a NaN bu (argument 4) "
+         "before an unknown form (argument 6).", ["bad-input", "form"],
+         dict(ap(Z, X, Y, NAN, 0.0), form="blinn"), error="invalid_argument",
+         derivation="Both are invalid_argument; the order matters only for the message."),
 ]
 
 
@@ -1424,6 +1463,9 @@ NOTES = {
                        "apply orients by n, so bumps still rise along n.",
         "metric": "du, dv not orthonormal: the gradient needs the frame's metric, not "
                   "bu*du + bv*dv.",
+        "form": "The optional form argument: spec (the default) or lecture.",
+        "lecture": "Form lecture: the slides' own N' = N + Bu Du - Bv Dv on the vectors as given "
+                   "(the code's outward N and its Du, Dv), not normalised.",
     },
     "image_gradient": {
         **COMMON,

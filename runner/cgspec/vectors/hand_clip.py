@@ -18,6 +18,7 @@ from .common import hand
 
 # ---- windows used throughout (literal data) -------------------------------------------
 W = {"xmin": 1.0, "ymin": 2.0, "xmax": 9.0, "ymax": 6.0}          # the main window, 8 x 4
+W10 = {"xmin": 0.0, "ymin": 0.0, "xmax": 10.0, "ymax": 10.0}      # the worked examples' [0, 10]^2
 B = {"xmin": -2.5, "ymin": -1.5, "xmax": -0.5, "ymax": 0.5}       # negative, non-integer
 U = {"xmin": 0.0, "ymin": 0.0, "xmax": 1.0, "ymax": 1.0}          # unit square
 C4 = {"xmin": 0.0, "ymin": 0.0, "xmax": 4.0, "ymax": 4.0}         # corner at the origin
@@ -492,6 +493,42 @@ COHEN_SUTHERLAND = [
     _cs("extra-window-key", "A window with an extra key (ignored): the crossing-top case.", ["extra-key", "crossing-one"],
         [5.0, 4.0], [7.0, 8.0], {"xmin": 1.0, "ymin": 2.0, "xmax": 9.0, "ymax": 6.0, "note": 1},
         cs(True, [5.0, 4.0], [6.0, 6.0], [step("top", "p1", [6.0, 6.0])])),
+    # the worked examples of spec/clip.md#lb-endpoint and #knife-edges, for both algorithms
+    _cs("worked-huge-right", "spec/clip.md#lb-endpoint, example 1, (-1e17, 5)-(15, 5) in [0,10]^2: "
+        "Cohen-Sutherland has no t = 1 problem, it computes each endpoint from the boundary.",
+        ["worked-example", "huge", "horizontal", "crossing-two"], [-1e17, 5.0], [15.0, 5.0], W10,
+        cs(True, [0.0, 5.0], [10.0, 5.0], [step("left", "p0", [0.0, 5.0]), step("right", "p1", [10.0, 5.0])]),
+        derivation="Outcodes 1, 2. top: neither. left: p0 has LEFT: r = (-1e17, 5), o = (15, 5): "
+        "t = (0 + 1e17)/(15 + 1e17) = 1e17/1.0000000000000002e17 (15 + 1e17 rounds up to 1e17 + 16), "
+        "y = 5 + t*0 = 5: [0, 5]. bottom: neither. right: p1 has RIGHT: t = (10 - 15)/(0 - 15), y = 5 + t*0 = 5: "
+        "[10, 5]. Loop ends: accepted."),
+    _cs("worked-subnormal-left", "spec/clip.md#lb-endpoint, example 2, (-5e-324, 5)-(-20, 5) in [0,10]^2: "
+        "both endpoints are left of the window, so Cohen-Sutherland rejects trivially, exactly as the "
+        "exact geometry says; Liang-Barsky accepts (0, 5) (lb/worked-subnormal-left).",
+        ["worked-example", "subnormal", "outside"], [-5e-324, 5.0], [-20.0, 5.0], W10,
+        cs(False, None, None, []),
+        derivation="x0 = -5e-324 < 0 and x1 = -20 < 0: both outcodes LEFT = 1; c0 & c1 = 1 at the first (top) "
+        "iteration: rejected, no steps."),
+    _cs("worked-corner-third", "spec/clip.md#knife-edges: (1.5, 1.5)-(-3, 0) in [-2, 0] x [1, 2] touches the "
+        "corner (0, 1) at t = 1/3; the left step rounds y, the bottom step lands 4.4e-16 right of the corner, "
+        "and the right test rejects. The exact touch is acceptable.",
+        ["worked-example", "corner-touch", "knife-edge", "rounding"], [1.5, 1.5], [-3.0, 0.0],
+        {"xmin": -2.0, "ymin": 1.0, "xmax": 0.0, "ymax": 2.0},
+        cs(False, None, None, [step("left", "p1", [-2.0, 0.3333333333333333]),
+                               step("bottom", "p1", [4.440892098500626e-16, 1.0])]),
+        derivation="Outcodes: p0 = (1.5, 1.5) RIGHT = 2, p1 = (-3, 0) BOTTOM | LEFT = 5. top: neither. left: p1: "
+        "r = (-3, 0), o = (1.5, 1.5): t = (-2 + 3)/(1.5 + 3) = 1/4.5 = 0.2222222222222222, y = 0 + t*1.5 = "
+        "0.3333333333333333 (in [0, 1.5]): [-2, 0.3333333333333333]. bottom: p1 is BOTTOM: r = (-2, "
+        "0.3333333333333333): t = (1 - 0.3333333333333333)/(1.5 - 0.3333333333333333) = 0.6666666666666667/"
+        "1.1666666666666667 = 0.5714285714285715, x = -2 + t*3.5 = -2 + 2.0000000000000004 = "
+        "4.440892098500626e-16: [4.440892098500626e-16, 1]. right: both endpoints have x > 0: RIGHT & RIGHT: "
+        "rejected. Exactly, the bottom step gives (0, 1), the corner: accepted as that point.",
+        acceptable=[{"accepted": True, "p0": [0.0, 1.0], "p1": [0.0, 1.0]}]),
+    _cs("worked-huge-left-miss", "spec/clip.md#knife-edges, (-1e17, 5)-(-1, 5), 1 unit left of [0,10]^2: "
+        "Cohen-Sutherland rejects trivially (both LEFT), the exact answer; Liang-Barsky accepts the single "
+        "point (0, 5) (lb/worked-huge-left-miss).",
+        ["worked-example", "huge", "outside"], [-1e17, 5.0], [-1.0, 5.0], W10, cs(False, None, None, []),
+        derivation="x0 = -1e17 < 0, x1 = -1 < 0: both LEFT: c0 & c1 = 1 at the top iteration: rejected, no steps."),
 ]
 
 
@@ -819,6 +856,54 @@ LIANG_BARSKY = [
     _lb("integer-tokens", "Integer JSON tokens (2,3)-(8,5) in {1,2,9,6}: read as doubles.", ["integer-token", "inside"],
         [2, 3], [8, 5], {"xmin": 1, "ymin": 2, "xmax": 9, "ymax": 6},
         lb(0.0, 1.0, None, None, [2.0, 3.0], [8.0, 5.0])),
+    # the worked examples of spec/clip.md#lb-endpoint and #knife-edges
+    _lb("worked-huge-right", "spec/clip.md#lb-endpoint, example 1, (-1e17, 5)-(15, 5) in [0,10]^2: at the right "
+        "boundary p = fl(15 + 1e17) and q = fl(10 + 1e17) are both 1.0000000000000002e17, so t = 1: no change, "
+        "though p1 is 5 outside; the clamp gives (10, 5), the exact endpoint.",
+        ["worked-example", "huge", "horizontal", "lb-unclipped-clamped"], [-1e17, 5.0], [15.0, 5.0], W10,
+        lb(0.9999999999999999, 1.0, "left", None, [0.0, 5.0], [10.0, 5.0]),
+        derivation="dx = 15 + 1e17 = 1.0000000000000002e17 (ulp(1e17) = 16: 1e17 + 15 rounds to 1e17 + 16), "
+        "dy = 0. left: p = -1.0000000000000002e17, q = -1e17 - 0 = -1e17: t = 1e17/(1e17 + 16) = "
+        "0.9999999999999999 (1 - 1.6e-16 lies nearer 1 - 2^-53 than 1 - 2^-52), in (0, 1]: replace_v0. right: "
+        "p = 1.0000000000000002e17, q = 10 + 1e17 = 1.0000000000000002e17 (10 > 8 rounds up): t = 1, not < "
+        "t1 = 1: no change. bottom p = -0.0, top p = 0.0, q = 5: no change. p0 = [0, clamp(5 + t*0)] = [0, 5]; "
+        "p1 unclipped: [clamp(15, 0, 10), clamp(5, 0, 10)] = [10, 5], the exact endpoint. Not a knife-edge: "
+        "the exact segment is accepted too (exactly, the right rule's t = (1e17 + 10)/(1e17 + 15) < 1 would "
+        "set t1_boundary; rounded, t = 1 does not)."),
+    _lb("worked-subnormal-left", "spec/clip.md#lb-endpoint, example 2, (-5e-324, 5)-(-20, 5) in [0,10]^2: "
+        "t = fl(-5e-324/20) = -0.0, so t1 = -0.0 instead of a rejection (the exact segment misses by "
+        "5e-324); both endpoints clamp to (0, 5). Cohen-Sutherland rejects it trivially "
+        "(cs/worked-subnormal-left). A knife-edge: the exact rejection is acceptable.",
+        ["worked-example", "subnormal", "underflow", "knife-edge", "negative-zero", "lb-unclipped-clamped"],
+        [-5e-324, 5.0], [-20.0, 5.0], W10, lb(0.0, -0.0, None, "left", [0.0, 5.0], [0.0, 5.0]),
+        derivation="dx = -20 + 5e-324 = -20, dy = 0. left: p = 20, q = -5e-324 - 0 = -5e-324: t = -5e-324/20 "
+        "underflows to -0.0; p > 0: -0.0 < t0 = 0 is false, -0.0 < t1 = 1: replace_v1, t1 = -0.0. right: "
+        "p = -20, q = 10 + 5e-324 = 10: t = -0.5, not > t1, not > t0: no change. bottom p = -0.0, top p = 0.0, "
+        "q = 5: no change. p0 unclipped: [clamp(-5e-324, 0, 10), 5] = [0, 5]; p1 left: [0, clamp(5 + -0.0*0)] "
+        "= [0, 5].", acceptable=[{"accepted": False}]),
+    _lb("worked-corner-third", "spec/clip.md#knife-edges, (1.5, 1.5)-(-3, 0) in [-2, 0] x [1, 2]: Liang-Barsky "
+        "gets the touch at the corner (0, 1), t0 = t1 = fl(1/3); Cohen-Sutherland rejects "
+        "(cs/worked-corner-third).", ["worked-example", "corner-touch", "rounding"], [1.5, 1.5], [-3.0, 0.0],
+        {"xmin": -2.0, "ymin": 1.0, "xmax": 0.0, "ymax": 2.0},
+        lb(0.3333333333333333, 0.3333333333333333, "right", "bottom", [0.0, 1.0], [0.0, 1.0]),
+        derivation="dx = -4.5, dy = -1.5. left: p = 4.5, q = 1.5 + 2 = 3.5: t = 0.7777777777777778 < 1: "
+        "replace_v1, t1 = 0.7777777777777778. right: p = -4.5, q = 1.5 - 0 = 1.5: t = 1.5/4.5 = "
+        "0.3333333333333333 > t0 = 0 and not > t1: replace_v0. bottom: p = 1.5, q = 1.5 - 1 = 0.5: t = "
+        "0.3333333333333333, not < t0 (equal), < t1: replace_v1, t1 = 0.3333333333333333. top: p = -1.5, "
+        "q = 1.5 - 2 = -0.5: t = 0.3333333333333333, not > t1, not > t0: no change. p0 (right) = [0, clamp(1.5 + "
+        "t*-1.5)] = [0, clamp(1.5 - 0.5)] = [0, 1]; p1 (bottom) = [clamp(1.5 + t*-4.5), 1] = [clamp(1.5 - 1.5), 1] "
+        "= [0, 1]."),
+    _lb("worked-huge-left-miss", "spec/clip.md#knife-edges, (-1e17, 5)-(-1, 5), 1 unit left of [0,10]^2: "
+        "dx = fl(1e17 - 1) = 1e17 = -q, so the left rule gets t = 1 and accepts the single point (0, 5); "
+        "1 unit is within ulp(1e17) = 16 of the edge. A knife-edge: the exact rejection is acceptable; "
+        "Cohen-Sutherland rejects trivially (cs/worked-huge-left-miss).",
+        ["worked-example", "huge", "knife-edge", "t-one"], [-1e17, 5.0], [-1.0, 5.0], W10,
+        lb(1.0, 1.0, "left", None, [0.0, 5.0], [0.0, 5.0]),
+        derivation="dx = -1 + 1e17 = 1e17 (ulp 16), dy = 0. left: p = -1e17, q = -1e17 - 0 = -1e17: t = 1, "
+        "> t0 = 0 and not > t1 = 1: replace_v0, t0 = 1. right: p = 1e17, q = 10 + 1e17 = 1.0000000000000002e17 "
+        "(1e17 + 10 rounds to 1e17 + 16): t = 1.0000000000000002 is not < t0, not < t1: no change. bottom, top: "
+        "p = -+0.0, q = 5: no change. p0 (left) = [0, clamp(5 + 1*0)] = [0, 5]; p1 unclipped = [clamp(-1, 0, 10), "
+        "5] = [0, 5].", acceptable=[{"accepted": False}]),
 ] + segment_errors("lb") + [reversed_domain("lb")]
 
 

@@ -130,6 +130,8 @@ CHECKS = [
     H("checks/lecture-30-10", "(30, 10): rx 30 >= 25, ry 10 < 25: neither clause: magenta.", _ch(30.0, 10.0, "lecture"), "magenta"),
     H("checks/lecture-10-30", "(10, 30): magenta.", _ch(10.0, 30.0, "lecture"), "magenta"),
     H("checks/lecture-30-30", "(30, 30): both >= 25: cyan (the clause the OCR garbled to >= 235).", _ch(30.0, 30.0, "lecture"), "cyan", flags=("erratum-235",)),
+    H("checks/erratum-235-squares", "(35, 5): rx = 35 >= 25, ry = 5 < 25: neither clause, magenta. Under the OCR's >= 235 the only cyan is rx < 25 and ry < 25 (isolated 25 x 25 squares), magenta here too; horizontal stripes (cyan where y % 50 < 25) would be cyan: so 235 does not make stripes (texture.md erratum 1).", _ch(35.0, 5.0, "lecture"), "magenta", flags=("erratum-235",)),
+    H("checks/erratum-235-squares-transposed", "(5, 35): rx = 5 < 25, ry = 35 >= 25: magenta, under 25 and under 235 alike; vertical stripes (cyan where x % 50 < 25) would be cyan.", _ch(5.0, 35.0, "lecture"), "magenta", flags=("erratum-235",)),
     H("checks/lecture-49-49", "(49.9, 49.9): trunc 49, 49: both >= 25: cyan.", _ch(49.9, 49.9, "lecture"), "cyan", flags=("erratum-235",)),
     H("checks/lecture-24.9-24.9", "(24.9, 24.9): 24, 24: cyan.", _ch(24.9, 24.9, "lecture"), "cyan", flags=("cell-edge",)),
     H("checks/lecture-25-24.9", "(25, 24.9): 25 >= 25, 24 < 25: magenta.", _ch(25.0, 24.9, "lecture"), "magenta", flags=("cell-edge",)),

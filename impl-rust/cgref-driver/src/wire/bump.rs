@@ -3,7 +3,9 @@
 //! Every argument is decoded before the library runs, so a mistyped argument is always
 //! `invalid_argument`, ahead of any `out_of_range` or `degenerate` the op raises.
 
-use super::codec::{arg, as_number, enumeration, image, integer, number, object, vec3, ToJson};
+use super::codec::{
+    arg, as_number, enumeration, image, integer, number, object, optional_enumeration, vec3, ToJson,
+};
 use super::OpTable;
 use cgref::bump::{
     self, BlinnNormal, Bump, Edge, ExactNormal, Form, Frame, FrameParams, ImageGradient, Pattern,
@@ -35,7 +37,12 @@ pub fn register(table: &mut OpTable) {
     });
     table.insert("bump.apply", |a| {
         let (n, du, dv) = (v3(a, "n")?, v3(a, "du")?, v3(a, "dv")?);
-        Ok(bump::apply(n, du, dv, number(a, "bu")?, number(a, "bv")?)?.to_json())
+        let (bu, bv) = (number(a, "bu")?, number(a, "bv")?);
+        // `form` is optional (spec/bump.md#apply-lecture): absent means "spec".
+        match optional_enumeration(a, "form", &["spec", "lecture"], "spec")? {
+            "lecture" => Ok(bump::apply_lecture(n, du, dv, bu, bv)?.to_json()),
+            _ => Ok(bump::apply(n, du, dv, bu, bv)?.to_json()),
+        }
     });
     table.insert("bump.image_gradient", |a| {
         let img = image(a, "image")?;

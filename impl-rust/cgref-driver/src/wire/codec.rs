@@ -149,6 +149,19 @@ pub fn enumeration<'a>(args: &Value, name: &str, allowed: &[&'a str]) -> Result<
     as_enum(arg(args, name)?, allowed, name)
 }
 
+/// An optional enum argument: absent means `default` (spec/numerics.md#numbers-in-json).
+pub fn optional_enumeration<'a>(
+    args: &Value,
+    name: &str,
+    allowed: &[&'a str],
+    default: &'a str,
+) -> Result<&'a str> {
+    match args.as_object() {
+        Some(o) if !o.contains_key(name) => Ok(default),
+        _ => enumeration(args, name, allowed),
+    }
+}
+
 /// A double as JSON: a number in its shortest round-trip form (`-0.0` stays `-0.0`),
 /// a non-finite value as its string. `Value::from(f64)` would turn those into `null`.
 pub fn real(x: f64) -> Value {
