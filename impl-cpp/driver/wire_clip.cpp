@@ -57,7 +57,13 @@ void register_clip_ops(OpTable &ops) {
     ops["clip.outcode"] = [](const json &a) {
         Point2 p = point(a, "point");
         Window w = window(a, "window");
-        return json(outcode(p, w));
+        // `numbering` is optional, checked after point and window (spec/clip.md#outcode-numbering).
+        Numbering n = a.is_object() && !a.contains("numbering")
+                          ? Numbering::Spec
+                          : (enumeration(a, "numbering", {"spec", "lecture"}) == "lecture"
+                                 ? Numbering::Lecture
+                                 : Numbering::Spec);
+        return json(renumber_outcode(outcode(p, w), n));
     };
     ops["clip.cs_classify"] = [](const json &a) {
         return segment_op(a, [](const Point2 &p0, const Point2 &p1, const Window &w) {

@@ -75,7 +75,13 @@ void register_texture_ops(OpTable &ops) {
         Window region = window(a, "region");
         int64_t width = integer(a, "width");
         int64_t height = integer(a, "height");
-        return encode(stretch(x, y, region, width, height));
+        // `orientation` is optional, checked last (spec/texture.md#stretch).
+        Orientation o = a.is_object() && !a.contains("orientation")
+                            ? Orientation::Upright
+                            : (enumeration(a, "orientation", {"upright", "tile"}) == "tile"
+                                   ? Orientation::Tile
+                                   : Orientation::Upright);
+        return encode(stretch(x, y, region, width, height, o));
     };
     ops["texture.sample"] = [](const json &a) {
         Image img = image(a, "image");

@@ -86,6 +86,13 @@ void validate_segment(const Point2 &p0, const Point2 &p1, const Window &w) {
 
 }  // namespace
 
+// spec/clip.md#outcode-numbering
+int renumber_outcode(int code, Numbering numbering) {
+    if (numbering == Numbering::Spec) return code;
+    return (code & TOP) | ((code & BOTTOM) ? 2 : 0) | ((code & RIGHT) ? 1 : 0) |
+           ((code & LEFT) ? 4 : 0);
+}
+
 // spec/clip.md#outcode
 int outcode(const Point2 &p, const Window &w) {
     validate_point(p);

@@ -84,7 +84,8 @@ Texel tile(double x, double y, int64_t width, int64_t height, TextureMode mode) 
 }
 
 // spec/texture.md#stretch
-Texel stretch(double x, double y, const Window &region, int64_t width, int64_t height) {
+Texel stretch(double x, double y, const Window &region, int64_t width, int64_t height,
+              Orientation orientation) {
     if (!std::isfinite(x) || !std::isfinite(y)) throw invalid("x and y must be finite");
     validate_window(region, "region");  // four finite bounds, not inverted
     check_dim(width, "width");
@@ -95,7 +96,8 @@ Texel stretch(double x, double y, const Window &region, int64_t width, int64_t h
         throw out_of_range("the region's extent overflows binary64");
     if (rw == 0 || rh == 0) throw degenerate("zero-width or zero-height region");
     double ox = x - region.xmin;
-    double oy = region.ymax - y;  // rows go down from the top edge
+    // rows go down from the top edge, or (tile) up from the bottom one
+    double oy = orientation == Orientation::Upright ? region.ymax - y : y - region.ymin;
     // Divide first, then scale: (ox / rw) * width and (ox * width) / rw differ in the
     // last bit, and so can the cell at a knife edge.
     double sx = ox / rw;

@@ -71,6 +71,19 @@ def outcode(p: Point2, w: Window) -> int:
     return code
 
 
+# spec/clip.md#outcode-numbering
+
+NUMBERINGS = ("spec", "lecture")
+
+
+def renumber_outcode(code: int, numbering: str) -> int:
+    """The spec's code in the slide's numbering (above 8, left 4, below 2, right 1) or as is."""
+    if numbering == "spec":
+        return code
+    return ((code & TOP) | (2 if code & BOTTOM else 0) | (1 if code & RIGHT else 0)
+            | (4 if code & LEFT else 0))
+
+
 # spec/clip.md#cs-classify
 
 def cs_classify(p0: Point2, p1: Point2, w: Window) -> str:

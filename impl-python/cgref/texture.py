@@ -112,8 +112,13 @@ def _cell(t: float, n: int) -> int:
     return math.floor(t)
 
 
-def stretch(x: float, y: float, region, width: int, height: int) -> tuple[int, int]:
-    """Nearest texel of a width x height image stretched upright over `region` (y up)."""
+ORIENTATIONS = ("upright", "tile")
+
+
+def stretch(x: float, y: float, region, width: int, height: int,
+            orientation: str = "upright") -> tuple[int, int]:
+    """Nearest texel of a width x height image stretched over `region` (y up): upright (row 0
+    along ymax), or as `tile` orients it (row 0 along ymin, rows growing with y)."""
     if not (math.isfinite(x) and math.isfinite(y)):
         raise invalid("x and y must be finite")
     xmin, ymin, xmax, ymax = region
@@ -130,7 +135,7 @@ def stretch(x: float, y: float, region, width: int, height: int) -> tuple[int, i
     if rw == 0 or rh == 0:
         raise degenerate("zero-width or zero-height region")
     ox = x - xmin
-    oy = ymax - y                      # row 0 is the top edge
+    oy = ymax - y if orientation == "upright" else y - ymin     # row 0: the top edge, or the bottom
     sx = ox / rw                       # divide first, then scale: pinned order
     sy = oy / rh
     tx = sx * width

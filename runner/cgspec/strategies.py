@@ -145,7 +145,11 @@ def segment_args(draw, nonfinite: bool = False) -> dict[str, Any]:
 @st.composite
 def point_window_args(draw, nonfinite: bool = False) -> dict[str, Any]:
     w = draw(windows(nonfinite))
-    return {"point": draw(near_window(w, nonfinite)), "window": w}
+    args = {"point": draw(near_window(w, nonfinite)), "window": w}
+    numbering = draw(st.sampled_from([None, "spec", "lecture"]))    # optional: absent is "spec"
+    if numbering is not None:
+        args["numbering"] = numbering
+    return args
 
 
 @st.composite

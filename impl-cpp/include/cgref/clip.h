@@ -33,6 +33,11 @@ void clip_domain(const Point2 &p0, const Point2 &p1, const Window &w);
 // spec/clip.md#outcode
 int outcode(const Point2 &p, const Window &w);
 
+// spec/clip.md#outcode-numbering: the spec's code in the slide's numbering
+// (above 8, left 4, below 2, right 1), or as is.
+enum class Numbering { Spec, Lecture };
+int renumber_outcode(int code, Numbering numbering);
+
 // spec/clip.md#cs-classify
 enum class CsClass { Accept, Reject, Clip };
 const char *to_string(CsClass c);

@@ -53,7 +53,10 @@ Texel tile(double x, double y, int64_t width, int64_t height, TextureMode mode);
 
 // spec/texture.md#stretch: the nearest texel of a width x height image stretched
 // upright over `region` (y up), clamped to the edge texels.
-Texel stretch(double x, double y, const Window &region, int64_t width, int64_t height);
+// Orientation::Tile puts row 0 along ymin, rows growing with y, as `tile` does.
+enum class Orientation { Upright, Tile };
+Texel stretch(double x, double y, const Window &region, int64_t width, int64_t height,
+              Orientation orientation = Orientation::Upright);
 
 // spec/texture.md#sample: the structural rules of a valid image; any failure is
 // invalid_argument. Shared with bump.image_gradient.

@@ -6,7 +6,7 @@ invalid_argument, ahead of any out_of_range or degenerate the op itself raises."
 from __future__ import annotations
 
 from .. import texture, uv
-from .codec import arg, as_enum, image, integer, number, point, vec3, window
+from .codec import arg, as_enum, image, integer, number, optional_enum, point, vec3, window
 
 _MODES = texture.MODES
 
@@ -21,7 +21,8 @@ OPS = {
     "texture.tile": lambda a: texture.tile(number(a, "x"), number(a, "y"), integer(a, "width"),
                                            integer(a, "height"), _mode(a)),
     "texture.stretch": lambda a: texture.stretch(number(a, "x"), number(a, "y"), window(a, "region"),
-                                                 integer(a, "width"), integer(a, "height")),
+                                                 integer(a, "width"), integer(a, "height"),
+                                                 optional_enum(a, "orientation", texture.ORIENTATIONS, "upright")),
     "texture.sample": lambda a: texture.sample(image(a, "image"), integer(a, "h"), integer(a, "v"),
                                                number(a, "full_factor")),
     "uv.plane_basis": lambda a: uv.plane_basis(vec3(a, "n"), vec3(a, "p0"), vec3(a, "p1")),

@@ -181,6 +181,28 @@ pub fn clip_domain(p0: Point2, p1: Point2, w: Window) -> Result<()> {
     Ok(())
 }
 
+// spec/clip.md#outcode-numbering
+
+/// How `clip.outcode` numbers its bits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Numbering {
+    /// TOP = 8, BOTTOM = 4, RIGHT = 2, LEFT = 1.
+    Spec,
+    /// The slide's diagram: above 8, left 4, below 2, right 1.
+    Lecture,
+}
+
+/// The spec's code in `numbering` (spec/clip.md#outcode-numbering).
+pub fn renumber_outcode(code: u32, numbering: Numbering) -> u32 {
+    match numbering {
+        Numbering::Spec => code,
+        Numbering::Lecture => {
+            let bit = |b: u32, to: u32| if code & b != 0 { to } else { 0 };
+            (code & TOP) | bit(BOTTOM, 2) | bit(RIGHT, 1) | bit(LEFT, 4)
+        }
+    }
+}
+
 // spec/clip.md#outcode
 
 /// The outcode of a validated point. Strict comparisons: the border is inside.

@@ -169,9 +169,30 @@ fn cell(t: f64, n: i64) -> i64 {
     }
 }
 
+/// Which way `stretch` lays the image's rows (spec/texture.md#stretch).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Orientation {
+    /// Row 0 along ymax: the picture upright on a y-up plane (the default).
+    Upright,
+    /// Row 0 along ymin, rows growing with y: as `tile` lays them.
+    Tile,
+}
+
 /// The nearest texel `[column, row]` of a width × height image stretched upright over
 /// `region` (y up), clamped to the edge texels (spec/texture.md#stretch).
 pub fn stretch(x: f64, y: f64, region: Window, width: i64, height: i64) -> Result<[i64; 2]> {
+    stretch_oriented(x, y, region, width, height, Orientation::Upright)
+}
+
+/// `stretch` with its optional orientation (spec/texture.md#stretch).
+pub fn stretch_oriented(
+    x: f64,
+    y: f64,
+    region: Window,
+    width: i64,
+    height: i64,
+    orientation: Orientation,
+) -> Result<[i64; 2]> {
     if !(x.is_finite() && y.is_finite()) {
         return Err(CgError::invalid("x and y must be finite"));
     }
@@ -187,8 +208,12 @@ pub fn stretch(x: f64, y: f64, region: Window, width: i64, height: i64) -> Resul
         return Err(CgError::degenerate("zero-width or zero-height region"));
     }
     let ox = x - region.xmin;
-    let oy = region.ymax - y; // rows go down from the top edge
-                              // Divide, then scale: (ox * width) / rw differs in the last bit.
+    // rows go down from the top edge, or (tile) up from the bottom one
+    let oy = match orientation {
+        Orientation::Upright => region.ymax - y,
+        Orientation::Tile => y - region.ymin,
+    };
+    // Divide, then scale: (ox * width) / rw differs in the last bit.
     let sx = ox / rw;
     let sy = oy / rh;
     let tx = sx * width as f64;

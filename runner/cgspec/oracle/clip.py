@@ -160,10 +160,25 @@ def clip_domain(p0, p1, w: Win) -> None:
             raise SpecError("out_of_range", "a clip-domain difference overflows")
 
 
+# the slide's diagram, read directly (not by renumbering the spec's bits)
+LECTURE_BITS = {"above": 8, "left": 4, "below": 2, "right": 1}
+
+
+def lecture_outcode_f(p: tuple[float, float], w: Win) -> int:
+    x, y = p
+    return ((LECTURE_BITS["above"] if y > w.ymax else 0) | (LECTURE_BITS["below"] if y < w.ymin else 0)
+            | (LECTURE_BITS["right"] if x > w.xmax else 0) | (LECTURE_BITS["left"] if x < w.xmin else 0))
+
+
 def spec_outcode(args: Any) -> int:
     p = decode_point(args, "point")
     w = decode_window(args, "window")
-    return outcode_f(p, w)
+    numbering = args.get("numbering", "spec") if isinstance(args, dict) else "spec"
+    if numbering == "spec":
+        return outcode_f(p, w)
+    if numbering == "lecture":
+        return lecture_outcode_f(p, w)
+    raise SpecError("invalid_argument", "numbering")
 
 
 def spec_cs_classify(args: Any) -> str:

@@ -252,7 +252,7 @@ def _stretch_cell(t: float, n: int) -> int:
     return exact_floor(t)
 
 
-def op_stretch(x, y, region, width, height) -> list[int]:
+def op_stretch(x, y, region, width, height, orientation: str = "upright") -> list[int]:
     xmin, ymin, xmax, ymax = region
     rw = fsub(xmax, xmin)
     rh = fsub(ymax, ymin)
@@ -261,7 +261,7 @@ def op_stretch(x, y, region, width, height) -> list[int]:
     if rw == 0 or rh == 0:
         raise _deg("flat region")
     ox = fsub(x, xmin)
-    oy = fsub(ymax, y)
+    oy = fsub(ymax, y) if orientation == "upright" else fsub(y, ymin)
     sx = fdiv(ox, rw)
     sy = fdiv(oy, rh)
     tx = fmul(sx, to_double(Fraction(width)))
@@ -642,7 +642,10 @@ def _e_stretch(a):
     _finite_or_invalid(x, y, *reg)
     if reg[0] > reg[2] or reg[1] > reg[3]:
         raise _inv("inverted region")
-    return op_stretch(x, y, reg, w, h)
+    orientation = a.get("orientation", "upright") if isinstance(a, dict) else "upright"
+    if orientation not in ("upright", "tile"):
+        raise _inv("orientation")
+    return op_stretch(x, y, reg, w, h, orientation)
 
 
 def _e_sample(a):

@@ -21,10 +21,12 @@ from .common import window, write_case_file
 NOTES: dict[str, str] = {
     # regions and positions
     "region-inside": "A point inside the window: outcode 0.",
+    "numbering-spec": "The numbering argument: spec (the default when absent) is TOP = 8, BOTTOM = 4, RIGHT = 2, LEFT = 1.",
+    "numbering-lecture": "numbering lecture: the slide's diagram, bits above, left, below, right = 8, 4, 2, 1 (spec/clip.md#outcode-numbering).",
     "region-top": "Above the window only (y > ymax): TOP = 8.",
     "region-bottom": "Below the window only (y < ymin): BOTTOM = 4.",
-    "region-left": "Left of the window only (x < xmin): LEFT = 1; the slide's bit naming gives 4 here (errata 3).",
-    "region-right": "Right of the window only (x > xmax): RIGHT = 2; the slide's bit naming gives 1 here.",
+    "region-left": "Left of the window only (x < xmin): LEFT = 1; the slide's numbering (numbering lecture) gives 4 here.",
+    "region-right": "Right of the window only (x > xmax): RIGHT = 2; the slide's numbering (numbering lecture) gives 1 here.",
     "region-top-left": "The top-left outer region: TOP | LEFT = 9.",
     "region-top-right": "The top-right outer region: TOP | RIGHT = 10.",
     "region-bottom-left": "The bottom-left outer region: BOTTOM | LEFT = 5.",

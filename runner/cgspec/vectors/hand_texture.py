@@ -243,6 +243,7 @@ STRETCH_NOTES = {
     "corner": "A corner of the region: the right and bottom edges belong to the last texel (t = n is clamped).",
     "outside-clamped": "Outside the region: clamped to the edge texels.",
     "upright": "Row 0 is at ymax (the image is stretched upright on a y-up plane).",
+    "orientation-tile": "orientation tile: row 0 along ymin and rows growing with y, as texture.tile lays them (the slide's formula scaled); the picture is upside down on a y-up plane.",
     "cell-edge": "Exactly on a texel boundary in exact arithmetic.",
     "knife-edge": "The pinned order (divide, then multiply) and exact arithmetic pick different texels; acceptable holds the exact one.",
     "negative-zero": "-0.0 gives the same texel as 0.0.",
@@ -263,7 +264,17 @@ def _sr(x: Any, y: Any, region: Any, w: Any = 10, h: Any = 5) -> dict[str, Any]:
     return {"x": x, "y": y, "region": region, "width": w, "height": h}
 
 
+def _st(x: Any, y: Any, region: Any, w: Any = 10, h: Any = 5) -> dict[str, Any]:
+    return dict(_sr(x, y, region, w, h), orientation="tile")
+
+
 STRETCH = [
+    H("stretch/tile-top-left", "orientation tile, (0, 50) in [0,100]x[0,50], 10 x 5: oy = 50 - 0 = 50, sy = 1, ty = 5 >= 5 -> row 4: [0, 4], the image's bottom row at the region's top (upright gives [0, 0], stretch/top-left).", _st(0.0, 50.0, R100x50), [0, 4], flags=("corner", "orientation-tile")),
+    H("stretch/tile-bottom-left", "orientation tile, (0, 0): oy = 0 - 0 = 0, sy = 0: row 0, as tile(0, 0) is row 0: [0, 0] (upright: [0, 4]).", _st(0.0, 0.0, R100x50), [0, 0], flags=("corner", "orientation-tile")),
+    H("stretch/tile-centre", "orientation tile, (50, 12.5): sx = 0.5 -> 5; oy = 12.5, sy = 0.25, ty = 1.25 -> 1: [5, 1] (upright: oy = 37.5, ty = 3.75 -> 3).", _st(50.0, 12.5, R100x50), [5, 1], flags=("orientation-tile",)),
+    H("stretch/tile-matches-tile", "orientation tile agrees with texture.tile scaled: a 100 x 50 region over a 100 x 50 image, (30.5, 20.5): tx = 30.5/100*100 = 30.5 -> 30, ty = 20.5/50*50 = 20.5 -> 20: [30, 20], and tile(30.5, 20.5, 100, 50) is [30, 20] too.", _st(30.5, 20.5, R100x50, 100, 50), [30, 20], flags=("orientation-tile",)),
+    H("stretch/orientation-upright-explicit", "orientation upright is the default: the same as stretch/top-left.", dict(_sr(0.0, 50.0, R100x50), orientation="upright"), [0, 0], flags=("corner", "upright")),
+    H("stretch/orientation-unknown", "orientation is an enum: upright or tile.", dict(_sr(0.0, 50.0, R100x50), orientation="down"), error="invalid_argument", flags=("bad-input",)),
     H("stretch/top-left", "(0, 50) in [0,100]x[0,50], 10 x 5: sx = 0/100 = 0, sy = (50-50)/50 = 0: [0, 0], the image's top-left texel at the region's top-left.", _sr(0.0, 50.0, R100x50), [0, 0], flags=("corner", "upright")),
     H("stretch/bottom-right", "(100, 0): sx = 1, tx = 10 >= 10 -> 9; sy = 50/50 = 1, ty = 5 >= 5 -> 4: [9, 4].", _sr(100.0, 0.0, R100x50), [9, 4], flags=("corner",)),
     H("stretch/top-right", "(100, 50): [9, 0].", _sr(100.0, 50.0, R100x50), [9, 0], flags=("corner", "upright")),

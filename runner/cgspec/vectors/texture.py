@@ -287,7 +287,8 @@ def _acceptable(op: str, args: dict[str, Any], value: Any) -> list | None:
     if op == "texture.stretch":
         reg = args["region"]
         cx = _axis_candidates(args["x"], reg["xmin"], reg["xmax"], args["width"], flip=False) | {value[0]}
-        cy = _axis_candidates(args["y"], reg["ymin"], reg["ymax"], args["height"], flip=True) | {value[1]}
+        upright = args.get("orientation", "upright") == "upright"
+        cy = _axis_candidates(args["y"], reg["ymin"], reg["ymax"], args["height"], flip=upright) | {value[1]}
         alts = [[i, j] for i in sorted(cx) for j in sorted(cy) if [i, j] != value]
         return alts or None
     if op == "uv.triangle":
@@ -348,10 +349,45 @@ def oracle_cases(op: str) -> list[dict[str, Any]]:
     return out
 
 
+N_TILE_ORIENTED = 60
+
+
+def stretch_tile_cases() -> list[dict[str, Any]]:
+    """texture.stretch with orientation "tile": a family of its own (its own seed and ids), so
+    that the published stretch/oracle-* cases keep their draws."""
+    seed = SEEDS["texture.stretch"] + 1
+    r = random.Random(seed)
+    gen = gen_stretch(r)
+    out: list[dict[str, Any]] = []
+    draw = 0
+    while len(out) < N_TILE_ORIENTED:
+        what, args = next(gen)
+        draw += 1
+        args = dict(args, orientation="tile")
+        kind, value = O.outcome("texture.stretch", args)
+        c: dict[str, Any] = {
+            "id": f"stretch/tile-oracle-{len(out) + 1:04d}",
+            "description": f"Oracle, orientation tile (row 0 along ymin): {what}.",
+            "flags": ["oracle", "orientation-tile"], "provenance": "oracle", "oracle": FRACTIONS,
+            "derivation": f"random.Random({seed}), draw {draw}; expected by cgspec.oracle.texture.evaluate.",
+            "args": args,
+        }
+        if kind == "error":
+            c["expect_error"] = value
+        else:
+            c["expect"] = value
+            acc = _acceptable("texture.stretch", args, value)
+            if acc:
+                c["acceptable"] = acc
+                c["flags"] = ["oracle", "orientation-tile", "knife-edge"]
+        out.append(c)
+    return out
+
+
 def build() -> dict[str, tuple[str, str, dict[str, str], list[dict[str, Any]]]]:
     files = {}
     for rel, (op, spec, notes, hand) in ALL.items():
-        cases = list(hand) + oracle_cases(op)
+        cases = list(hand) + oracle_cases(op) + (stretch_tile_cases() if op == "texture.stretch" else [])
         merged = dict(notes)
         merged.update(ORACLE_NOTES)
         if any("knife-edge" in c.get("flags", []) for c in cases) and "knife-edge" not in merged:

@@ -1,6 +1,6 @@
 //! Protocol bindings of the clip ops (spec/ops/clip.json).
 
-use super::codec::{number, object, point, window, ToJson};
+use super::codec::{number, object, optional_enumeration, point, window, ToJson};
 use super::OpTable;
 use cgref::clip::{
     self, Boundary, Classification, ClipStep, CohenSutherlandResult, Endpoint, LbAction,
@@ -10,7 +10,13 @@ use serde_json::Value;
 
 pub fn register(table: &mut OpTable) {
     table.insert("clip.outcode", |a| {
-        Ok(clip::outcode(point(a, "point")?, window(a, "window")?)?.to_json())
+        let code = clip::outcode(point(a, "point")?, window(a, "window")?)?;
+        // `numbering` is optional, checked after point and window (spec/clip.md#outcode-numbering).
+        let numbering = match optional_enumeration(a, "numbering", &["spec", "lecture"], "spec")? {
+            "lecture" => clip::Numbering::Lecture,
+            _ => clip::Numbering::Spec,
+        };
+        Ok(clip::renumber_outcode(code, numbering).to_json())
     });
     table.insert("clip.cs_classify", |a| {
         Ok(clip::cs_classify(point(a, "p0")?, point(a, "p1")?, window(a, "window")?)?.to_json())

@@ -4,7 +4,9 @@
 //! to right), so a mistyped argument is always `invalid_argument`, ahead of any
 //! `out_of_range` or `degenerate` the op itself raises.
 
-use super::codec::{enumeration, image, integer, number, object, point, vec3, window, ToJson};
+use super::codec::{
+    enumeration, image, integer, number, object, optional_enumeration, point, vec3, window, ToJson,
+};
 use super::OpTable;
 use cgref::texture::{self, CheckColor, Mode, StripeColor};
 use cgref::uv::{self, PlaneBasisResult, SphereVariant, TriangleResult};
@@ -25,7 +27,12 @@ pub fn register(table: &mut OpTable) {
     table.insert("texture.stretch", |a| {
         let (x, y, region) = (number(a, "x")?, number(a, "y")?, window(a, "region")?);
         let (w, h) = (integer(a, "width")?, integer(a, "height")?);
-        Ok(texture::stretch(x, y, region, w, h)?.to_json())
+        // `orientation` is optional, checked last.
+        let o = match optional_enumeration(a, "orientation", &["upright", "tile"], "upright")? {
+            "tile" => texture::Orientation::Tile,
+            _ => texture::Orientation::Upright,
+        };
+        Ok(texture::stretch_oriented(x, y, region, w, h, o)?.to_json())
     });
     table.insert("texture.sample", |a| {
         let img = image(a, "image")?;
