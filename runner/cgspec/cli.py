@@ -1,4 +1,5 @@
-"""The `cgspec` command: run, list, validate (DESIGN.md, "The cgspec command")."""
+"""The `cgspec` command: run vectors on implementations (spec/protocol.md, spec/cases.md), list the ops,
+validate the vector files, fuzz implementations against each other; `cgspec --help` for the rest."""
 
 from __future__ import annotations
 
