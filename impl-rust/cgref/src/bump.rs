@@ -778,7 +778,8 @@ pub fn apply_lecture(n: Vec3, du: Vec3, dv: Vec3, bu: f64, bv: f64) -> Result<Ve
     check_vec(dv, "dv")?;
     check_num(bu, "bu")?;
     check_num(bv, "bv")?;
-    let d = fin(Vec3::new(bu * du.x - bv * dv.x, bu * du.y - bv * dv.y, bu * du.z - bv * dv.z), "D")?;
+    let d =
+        fin(Vec3::new(bu * du.x - bv * dv.x, bu * du.y - bv * dv.y, bu * du.z - bv * dv.z), "D")?;
     fin(Vec3::new(n.x + d.x, n.y + d.y, n.z + d.z), "N + D")
 }
 
