@@ -63,13 +63,13 @@ def cmd_run(a: argparse.Namespace) -> int:
     if a.output:
         with open(a.output, "w", encoding="utf-8") as out:
             if a.format == "text":
-                write_text(rep, out, a.max_failures, color=False)
+                write_text(rep, out, a.max_failures, color=False, max_per_op=a.max_failures_per_op)
             else:
                 writers[a.format](rep, out)
         if not a.quiet:
-            write_text(rep, sys.stdout, a.max_failures)
+            write_text(rep, sys.stdout, a.max_failures, max_per_op=a.max_failures_per_op)
     elif a.format == "text":
-        write_text(rep, sys.stdout, a.max_failures)
+        write_text(rep, sys.stdout, a.max_failures, max_per_op=a.max_failures_per_op)
     else:
         writers[a.format](rep, sys.stdout)
     return 0 if rep.ok else 1
@@ -175,6 +175,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--format", choices=("text", "json", "junit"), default="text")
     r.add_argument("--output", metavar="FILE", help="write the report here (text summary still on stdout)")
     r.add_argument("--max-failures", type=int, default=25, help="non-passing cases shown per implementation in text")
+    r.add_argument("--max-failures-per-op", type=int, default=None, metavar="N",
+                   help="at most N non-passing cases shown per op (so one broken op does not hide the others)")
     r.add_argument("--start-timeout", type=float, default=10.0, help="seconds to wait for hello (default 10)")
     r.add_argument("--window", type=int, default=64, help="calls in flight (default 64)")
     r.add_argument("--quiet", action="store_true", help="no progress bar; with --output, no text summary")

@@ -23,7 +23,8 @@ class Diff:
     got: Any
     comparator: str
     reason: str
-    ulps: Optional[int] = None
+    ulps: Optional[int] = None          # None across a sign change, where ulps mean nothing
+    abs_diff: Optional[float] = None    # |got - want| for two finite doubles
 
 
 def ordinal(x: float) -> int:
@@ -64,6 +65,17 @@ def check_double(want: float, got: float, comparator: str) -> tuple[bool, str]:
         bound = max(a, r * abs(want))
         return err <= bound, "" if err <= bound else f"|error| {err:.3g} > {bound:.3g}"
     raise ValueError(f"unknown comparator {comparator!r}")
+
+
+def _number_diff(path: str, want: Any, got: Any, w: float, g: float, cmp: str, reason: str) -> Diff:
+    """A differing number: ulps only where both have one sign (across a sign change the
+    ordinal distance is meaningless), the absolute difference always."""
+    if not (math.isfinite(w) and math.isfinite(g)):
+        return Diff(path, want, got, cmp, reason)
+    same_sign = math.copysign(1.0, w) == math.copysign(1.0, g)
+    if not same_sign:
+        reason = ("-0.0 vs +0.0" if w == g == 0 else "sign differs") + (f"; {reason}" if reason else "")
+    return Diff(path, want, got, cmp, reason, ulp_distance(w, g) if same_sign else None, abs(g - w))
 
 
 def _fmt(path: str, key: str) -> str:
@@ -120,8 +132,7 @@ class _Walker:
             return
         ok, reason = check_double(w, g, cmp)
         if not ok:
-            d = ulp_distance(w, g) if math.isfinite(w) and math.isfinite(g) else None
-            self.diffs.append(Diff(path, want, got, cmp, reason, d))
+            self.diffs.append(_number_diff(path, want, got, w, g, cmp, reason))
 
     def cross(self, want: Any, got: Any, cmp: str, path: str) -> None:
         """`crossrel:A:R:u:v`: want is u x v; component i may be off by max(A, R * the size of its
@@ -146,8 +157,8 @@ class _Walker:
             bound = max(float(a), float(r) * scale)
             err = abs(g - w)
             if not err <= bound:
-                self.diffs.append(Diff(f"{path}[{i}]", want[i], got[i], cmp,
-                                       f"|error| {err:.3g} > {bound:.3g}", ulp_distance(w, g)))
+                self.diffs.append(_number_diff(f"{path}[{i}]", want[i], got[i], w, g, cmp,
+                                               f"|error| {err:.3g} > {bound:.3g}"))
 
     def sequence(self, want: Any, got: Any, items: list[dict[str, Any]], cmp: str, path: str) -> None:
         if not isinstance(got, list) or not isinstance(want, list) or len(got) != len(want):

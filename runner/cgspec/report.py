@@ -17,6 +17,7 @@ from rich.text import Text
 from . import __version__
 from .catalogue import catalogue
 from .compare import Diff
+from .hints import OpExplanation, explain
 from .run import OUTCOMES, CaseResult, ImplRun
 
 STYLE = {"pass": "green", "acceptable": "cyan", "fail": "red", "error-mismatch": "red",
@@ -62,6 +63,9 @@ class RunReport:
 
 
 def spec_anchor(r: CaseResult) -> str:
+    """The case's own anchor where the op spans several sections (spec/cases.md#case), else the op's."""
+    if isinstance(r.case.data.get("spec"), str):
+        return r.case.data["spec"]
     op = catalogue().ops.get(r.case.op)
     return op.spec if op else r.case.spec
 
@@ -70,6 +74,8 @@ def diff_json(d: Diff) -> dict[str, Any]:
     out = {"path": d.path, "want": d.want, "got": d.got, "comparator": d.comparator, "reason": d.reason}
     if d.ulps is not None:
         out["ulps"] = d.ulps
+    if d.abs_diff is not None:
+        out["abs_diff"] = d.abs_diff
     return out
 
 
@@ -113,7 +119,7 @@ def failure_text(r: CaseResult) -> str:
         lines.append("got: " + compact(r.got, 2000))
     for d in r.diffs:
         lines.append(f"  {d.path or '(value)'}: want {compact(d.want, 200)} got {compact(d.got, 200)}"
-                     f" [{d.comparator}{'' if d.ulps is None else f', {d.ulps} ulps'}] {d.reason}")
+                     f" [{d.comparator}{'' if not ulps_text(d) else f', {ulps_text(d)}'}] {d.reason}")
     if r.note:
         lines.append(f"note: {r.note}")
     lines.extend(r.diagnostics[:50])
@@ -183,7 +189,8 @@ def cell_text(c: Optional[Counter]) -> Text:
     return t
 
 
-def write_text(rep: RunReport, out: TextIO, max_failures: int = 25, color: Optional[bool] = None) -> None:
+def write_text(rep: RunReport, out: TextIO, max_failures: int = 25, color: Optional[bool] = None,
+               max_per_op: Optional[int] = None) -> None:
     console = Console(file=out, force_terminal=color, no_color=(color is False), width=140,
                       highlight=False, soft_wrap=False)
     h = rep.header()
@@ -207,12 +214,93 @@ def write_text(rep: RunReport, out: TextIO, max_failures: int = 25, color: Optio
     console.print(table)
     for run in rep.runs:
         bad = [r for r in run.results if r.outcome not in ("pass", "acceptable", "unsupported")]
-        for r in bad[:max_failures]:
+        shown = select_failures(bad, max_failures, max_per_op)
+        for r in shown:
             print_failure(console, r)
-        if len(bad) > max_failures:
-            console.print(f"[{run.impl.label}] … {len(bad) - max_failures} more non-passing cases "
-                          "(use --max-failures or --format json to see all)")
+        if len(bad) > len(shown):
+            console.print(f"[{run.impl.label}] … {len(bad) - len(shown)} more non-passing cases "
+                          "(use --max-failures, --max-failures-per-op or --format json to see all)")
+        print_explanations(console, run.impl.label, explain(run.results))
     console.print(Text("all passed" if rep.ok else "NOT all passed", style="bold green" if rep.ok else "bold red"))
+
+
+def select_failures(bad: list[CaseResult], max_failures: int, max_per_op: Optional[int]) -> list[CaseResult]:
+    """At most max_per_op per op (so one broken op does not hide the others), max_failures in all."""
+    if max_per_op is None:
+        return bad[:max_failures]
+    per_op: Counter = Counter()
+    out = []
+    for r in bad:
+        if per_op[r.case.op] < max_per_op and len(out) < max_failures:
+            per_op[r.case.op] += 1
+            out.append(r)
+    return out
+
+
+def print_explanations(console: Console, label: str, exps: list[OpExplanation]) -> None:
+    """After the diffs: each failing op's flags with their notes, and the likely bug."""
+    for e in exps:
+        console.print()
+        console.print(Text(f"[{label}] {e.op}: {e.failed} of {e.total} cases fail", style="bold"))
+        for hint_id, n, text in e.hints:
+            console.print(Text("  likely: ", style="bold yellow") + Text(text) +
+                          Text(f"  ({n} of {e.failed} failures; hint {hint_id})", style="dim"))
+        for flag, n, note in e.flags:
+            console.print(f"  {n:>5} flagged {flag}: {note}", markup=False)
+
+
+def ulps_text(d: Diff) -> str:
+    """The ulps column: the distance where both numbers have one sign; across a sign change
+    the sign change and the absolute difference (an ulp count there means nothing)."""
+    if d.ulps is not None:
+        return str(d.ulps)
+    if d.abs_diff is not None:
+        return "±0" if d.abs_diff == 0 else f"sign, |Δ| {d.abs_diff:.3g}"
+    return ""
+
+
+def _is_object_list(v: Any) -> bool:
+    return isinstance(v, list) and bool(v) and all(isinstance(x, dict) for x in v)
+
+
+def _item_fields(item: Any) -> list[str]:
+    if not isinstance(item, dict):
+        return [compact(item, 10_000)]
+    return [v if isinstance(v, str) else compact(v, 10_000) for v in item.values()]
+
+
+def _aligned(rows: list[list[str]]) -> list[str]:
+    """Each element's fields padded to the widest of its position, so the columns line up."""
+    widths: dict[int, int] = {}
+    for row in rows:
+        for i, f in enumerate(row):
+            widths[i] = max(widths.get(i, 0), len(f))
+    return ["  ".join(f.ljust(widths[i]) for i, f in enumerate(row)).rstrip() for row in rows]
+
+
+def print_object_lists(console: Console, r: CaseResult) -> None:
+    """An array of objects (Cohen-Sutherland's steps) shown in full, aligned element by element."""
+    want, got = r.case.data.get("expect"), r.got
+    if not (isinstance(want, dict) and isinstance(got, dict)):
+        return
+    for key, w in want.items():
+        g = got.get(key)
+        if not (_is_object_list(w) or _is_object_list(g)) or w == g:
+            continue
+        w = w if isinstance(w, list) else []
+        g = g if isinstance(g, list) else []
+        t = Table(box=None, padding=(0, 2), show_header=True, header_style="dim", title_justify="left",
+                  title=f"  {key}, element by element", title_style="dim")
+        for col in ("#", "expected", "", "got"):
+            t.add_column(col)
+        texts = _aligned([_item_fields(x) for x in w] + [_item_fields(x) for x in g])
+        wt, gt = texts[:len(w)], texts[len(w):]
+        for i in range(max(len(w), len(g))):
+            a = wt[i] if i < len(w) else "(none)"
+            b = gt[i] if i < len(g) else "(none)"
+            same = i < len(w) and i < len(g) and w[i] == g[i]
+            t.add_row(str(i), a, "" if same else "≠", b)
+        console.print(t)
 
 
 def print_failure(console: Console, r: CaseResult) -> None:
@@ -228,11 +316,13 @@ def print_failure(console: Console, r: CaseResult) -> None:
         for col in ("field", "expected", "got", "comparator", "ulps", "why"):
             t.add_column(col)
         for d in r.diffs[:20]:
-            t.add_row(d.path or "(value)", compact(d.want, 60), compact(d.got, 60), d.comparator,
-                      "" if d.ulps is None else str(d.ulps), d.reason)
+            listed = _is_object_list(d.want) or _is_object_list(d.got)
+            t.add_row(d.path or "(value)", "(below)" if listed else compact(d.want, 60),
+                      "(below)" if listed else compact(d.got, 60), d.comparator, ulps_text(d), d.reason)
         console.print(t)
         if len(r.diffs) > 20:
             console.print(f"  … {len(r.diffs) - 20} more differing fields")
+        print_object_lists(console, r)
     else:
         if "expect_error" in r.case.data:
             console.print(f"  expected error: {r.case.data['expect_error']}", markup=False)

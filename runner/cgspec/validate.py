@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -66,6 +68,14 @@ def args_schema(op_args: dict[str, Any]) -> dict[str, Any]:
             "properties": {k: type_schema(v, result=False) for k, v in op_args.items()}}
 
 
+@lru_cache(maxsize=None)
+def _anchors(chapter: str) -> frozenset[str]:
+    """The `<a id="…">` anchors of a spec chapter (spec/bump.md)."""
+    path = SPEC.parent / chapter
+    text = path.read_text(encoding="utf-8") if path.is_file() else ""
+    return frozenset(re.findall(r'<a id="([^"]+)"></a>', text))
+
+
 def validate_files(files: list[Path], cat: Catalogue | None = None) -> tuple[list[Problem], int]:
     """(problems, number of cases checked)."""
     cat = cat or catalogue()
@@ -102,6 +112,12 @@ def validate_files(files: list[Path], cat: Catalogue | None = None) -> tuple[lis
             if c["id"] in seen:
                 problems.append(Problem(name, where, f"id already used in {seen[c['id']]}"))
             seen[c["id"]] = name
+            if "spec" in c:
+                chapter, _, anchor = c["spec"].partition("#")
+                if chapter != op.spec.split("#")[0]:
+                    problems.append(Problem(name, where, f"spec {c['spec']} is not in the op's chapter ({op.spec})"))
+                elif anchor not in _anchors(chapter):
+                    problems.append(Problem(name, where, f"spec {c['spec']}: no such anchor in {chapter}"))
             for flag in c.get("flags", []):
                 if flag not in notes:
                     problems.append(Problem(name, where, f"flag {flag!r} has no entry in notes"))

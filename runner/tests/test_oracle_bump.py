@@ -164,7 +164,7 @@ def test_apply_vectors_are_displaced_normals():
     """Every frame-derived apply vector: its expected normal is the finite-difference
     normal of P + (B - B0) n at the pixel (eps = 1, exact at the point)."""
     samples = {s["i"]: s for s in G.frame_samples(G.SEEDS["apply"], 150)}
-    cases = _frame_derived("apply")
+    cases = [c for c in _frame_derived("apply") if c["args"].get("form", "spec") == "spec"]
     assert len(cases) == 150
     with mpmath.workdps(O.MP_DPS):
         for c in cases:
@@ -172,6 +172,25 @@ def test_apply_vectors_are_displaced_normals():
             truth = O.displaced_unit_normal(s["surface"], {}, s["pattern"], s["frame"]["uu"],
                                             s["frame"]["vv"], 1.0, True)
             assert O.max_abs_diff(c["expect"], truth) <= 1e-12, c["id"]
+
+
+def test_lecture_form_vectors_raise_along_n():
+    """Form lecture on the plane and the big sphere: the slides' N + Bu Du - Bv Dv, whose tilt
+    has the direction of the true normal's of P + eps B n along each pattern axis
+    (spec/bump.md#convention), and whose value is that sum of the vectors given."""
+    from fractions import Fraction as F
+    cases = [c for c in load("apply") if c["args"].get("form") == "lecture" and "frame-derived" in c["flags"]]
+    assert len(cases) == 30 and {c["id"].split("-")[1] for c in cases} == {"plane", "sphere"}
+    samples = {s["i"]: s for s in G.frame_samples(G.SEEDS["apply"] + 2, 400)}
+    for c in cases[:8]:
+        s = samples[int(c["id"].rsplit("-", 1)[1])]
+        cos = O.lecture_tilt_cosines(s["surface"], s["x"], s["y"])
+        assert cos["cos_minus_u"] > 1 - 1e-9 and cos["cos_minus_v"] > 1 - 1e-9, c["id"]
+        assert cos["cos_plus_v"] < -1 + 1e-9, c["id"]          # "+ Bv Dv" would dent along vv
+        a = c["args"]
+        exact = [F(a["n"][k]) + (F(a["bu"]) * F(a["du"][k]) - F(a["bv"]) * F(a["dv"][k])) for k in range(3)]
+        assert all(abs(F(c["expect"][k]) - exact[k]) <= abs(exact[k]) * F(1, 2**50) + F(1, 2**1000)
+                   for k in range(3)), c["id"]
 
 
 def test_blinn_vectors_are_displaced_normals():

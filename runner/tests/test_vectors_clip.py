@@ -167,6 +167,8 @@ def test_success_args_match_declared_types(name):
         if "expect" not in c:
             continue
         for arg, v in validators.items():
+            if decl[arg].get("optional") and arg not in c["args"]:
+                continue
             assert arg in c["args"], f"{c['id']}: missing {arg}"
             errs = list(v.iter_errors(c["args"][arg]))
             assert not errs, f"{c['id']}.{arg}: {errs[0].message}"

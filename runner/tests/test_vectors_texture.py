@@ -102,7 +102,8 @@ def test_knife_edges_list_the_exact_answer():
             continue
         a, r = c["args"], c["args"]["region"]
         i = O.exact_stretch_cell(a["x"], r["xmin"], r["xmax"], a["width"], flip=False)
-        j = O.exact_stretch_cell(a["y"], r["ymin"], r["ymax"], a["height"], flip=True)
+        j = O.exact_stretch_cell(a["y"], r["ymin"], r["ymax"], a["height"],
+                                 flip=a.get("orientation", "upright") == "upright")
         if [i, j] != c["expect"]:
             assert [i, j] in c.get("acceptable", []), c["id"]
             n += 1
@@ -116,7 +117,8 @@ def test_multiply_first_students_pass_at_tolerant_level():
         if "expect" not in c or c["provenance"] != "oracle":
             continue
         a, r = c["args"], c["args"]["region"]
-        got = _stretch_mul_first(a["x"], a["y"], (r["xmin"], r["ymin"], r["xmax"], r["ymax"]), a["width"], a["height"])
+        got = _stretch_mul_first(a["x"], a["y"], (r["xmin"], r["ymin"], r["xmax"], r["ymax"]), a["width"], a["height"],
+                                 a.get("orientation", "upright"))
         assert got == c["expect"] or got in c.get("acceptable", []), c["id"]
 
 
@@ -147,21 +149,22 @@ def _checks_235(x, y, mode):
     return "cyan" if (rx < 25 and ry < 25) or (rx >= 25 and ry >= 235) else "magenta"
 
 
-def _stretch_mul_first(x, y, region, width, height):
+def _stretch_mul_first(x, y, region, width, height, orientation="upright"):
     xmin, ymin, xmax, ymax = region
     rw, rh = O.fsub(xmax, xmin), O.fsub(ymax, ymin)
     if rw == 0 or rh == 0:
         raise O.SpecError("degenerate")
     tx = O.fdiv(O.fmul(O.fsub(x, xmin), float(width)), rw)
-    ty = O.fdiv(O.fmul(O.fsub(ymax, y), float(height)), rh)
+    oy = O.fsub(ymax, y) if orientation == "upright" else O.fsub(y, ymin)
+    ty = O.fdiv(O.fmul(oy, float(height)), rh)
     if not O.all_finite(tx, ty):
         raise O.SpecError("out_of_range")
     return [O._stretch_cell(tx, width), O._stretch_cell(ty, height)]
 
 
-def _stretch_no_flip(x, y, region, width, height):
+def _stretch_no_flip(x, y, region, width, height, orientation="upright"):
     xmin, ymin, xmax, ymax = region
-    return op_stretch(x, ymax - (y - ymin), region, width, height)
+    return op_stretch(x, ymax - (y - ymin), region, width, height, orientation)
 
 
 def _sample_transposed(img, h, v, f):

@@ -336,9 +336,20 @@ FILES = {
 }
 
 
+# bump.pattern spans several sections: each case points at the one its pattern's rule is in
+PATTERN_ANCHORS = {"dimples": "dimples", "horizontal_wave": "wave", "vertical_wave": "wave"}
+
+
+def _with_anchor(op: str, c: dict[str, Any]) -> dict[str, Any]:
+    name = c["args"].get("name") if isinstance(c.get("args"), dict) else None
+    if op != "bump.pattern" or not isinstance(name, str) or name not in O.PATTERNS:
+        return c
+    return {**c, "spec": f"{SPEC}#{PATTERN_ANCHORS.get(name, 'patterns')}"}
+
+
 def build(name: str) -> tuple[str, str, dict[str, str], list[dict[str, Any]]]:
     op, anchor, hand, gen = FILES[name]
-    cases = list(hand) + gen()
+    cases = [_with_anchor(op, c) for c in list(hand) + gen()]
     used = {f for c in cases for f in c.get("flags", [])}
     notes = {k: v for k, v in {**NOTES_ORACLE, **H.NOTES[name]}.items() if k in used}
     return op, f"{SPEC}#{anchor}", notes, cases
