@@ -90,7 +90,7 @@ fuzz: venv build
 	$(CGSPEC) fuzz $(IMPLS) --profile long
 
 conformance: venv build
-	$(CGSPEC) run $(IMPLS) --quiet --max-failures 10
+	$(CGSPEC) run $(IMPLS) --quiet --max-failures 10 --max-failures-per-op 3
 
 # --- the tolerant level against an honest port (spec/numerics.md#levels) ----------------
 # The C++ reference built with fused multiply-add contraction on (-ffp-contract=fast -mfma

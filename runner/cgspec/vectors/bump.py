@@ -341,6 +341,8 @@ PATTERN_ANCHORS = {"dimples": "dimples", "horizontal_wave": "wave", "vertical_wa
 
 
 def _with_anchor(op: str, c: dict[str, Any]) -> dict[str, Any]:
+    if op == "bump.apply" and isinstance(c.get("args"), dict) and c["args"].get("form") == "lecture":
+        return {**c, "spec": f"{SPEC}#apply-lecture"}
     name = c["args"].get("name") if isinstance(c.get("args"), dict) else None
     if op != "bump.pattern" or not isinstance(name, str) or name not in O.PATTERNS:
         return c

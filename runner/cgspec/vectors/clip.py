@@ -550,11 +550,29 @@ ORACLE_CASES: dict[str, Callable[[], list[dict[str, Any]]]] = {
 }
 
 
+# cases whose rule lives in another section than their op's (spec/cases.md#case): id prefix -> anchor
+CASE_ANCHORS = {
+    "outcode/lecture-": "outcode-numbering", "outcode/numbering-": "outcode-numbering",
+    "outcode/unknown-numbering": "outcode-numbering",
+    "cs/worked-corner-third": "knife-edges", "cs/worked-huge-left-miss": "knife-edges",
+    "cs/worked-": "lb-endpoint",
+    "lb/worked-corner-third": "knife-edges", "lb/worked-huge-left-miss": "knife-edges",
+    "lb/worked-": "lb-endpoint",
+}
+
+
+def _anchored(c: dict[str, Any]) -> dict[str, Any]:
+    for prefix, anchor in CASE_ANCHORS.items():      # the first (most specific) match wins
+        if c["id"].startswith(prefix):
+            return {**c, "spec": f"spec/clip.md#{anchor}"}
+    return c
+
+
 def build() -> list[tuple[str, str, str, dict[str, str], list[dict[str, Any]]]]:
     """(relpath, op, spec anchor, notes, cases) for every clip file, hand cases first."""
     files = []
     for name, op, spec in FILES:
-        cases = list(hand_clip.HAND[op]) + ORACLE_CASES[op]()
+        cases = [_anchored(c) for c in hand_clip.HAND[op]] + ORACLE_CASES[op]()
         used = {f for c in cases for f in c.get("flags", [])}
         notes = {k: v for k, v in NOTES.items() if k in used}
         files.append((f"clip/{name}", op, spec, notes, cases))
