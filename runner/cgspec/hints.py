@@ -3,7 +3,7 @@ of runner/cgspec/vectors/hints.json that a run's failures match.
 
 A hint is data: an op (or "*"), a kind from KINDS, the kind's parameters and a text. A hint is
 shown for an op when its predicate holds for at least `min_share` of that op's failures (and
-for at least one).
+for at least one), unless a more specific hint it lists in `unless` is shown too.
 """
 
 from __future__ import annotations
@@ -18,7 +18,8 @@ from typing import Any, Callable, Optional
 
 from .compare import as_double
 from .paths import ROOT
-from .run import CaseResult
+from .catalogue import catalogue
+from .run import PASSING, CaseResult, judge
 
 HINTS_FILE = Path(__file__).parent / "vectors" / "hints.json"
 
@@ -54,9 +55,12 @@ def _zero_sign(h: dict[str, Any], r: CaseResult) -> bool:
     return flipped > 0
 
 
-def _ulps(h: dict[str, Any], r: CaseResult) -> bool:
-    """Every diff is a number within `max` ulps (same sign)."""
-    return bool(r.diffs) and all(d.ulps is not None and 0 < d.ulps <= h["max"] for d in r.diffs)
+def _tolerant(h: dict[str, Any], r: CaseResult) -> bool:
+    """A strict failure that the tolerant level would pass: it differs by rounding only."""
+    if r.outcome != "fail" or "expect" not in r.case.data:
+        return False
+    outcome, _, _ = judge(r.case, {"type": "result", "value": r.got}, "tolerant", catalogue())
+    return outcome in PASSING
 
 
 def _flag(h: dict[str, Any], r: CaseResult) -> bool:
@@ -70,7 +74,8 @@ def _row_flip(h: dict[str, Any], r: CaseResult) -> bool:
 
 
 KINDS: dict[str, Callable[[dict[str, Any], CaseResult], bool]] = {
-    "value-map": _value_map, "zero-sign": _zero_sign, "ulps": _ulps, "flag": _flag, "row-flip": _row_flip,
+    "value-map": _value_map, "zero-sign": _zero_sign, "tolerant": _tolerant, "flag": _flag,
+    "row-flip": _row_flip,
 }
 
 
@@ -126,5 +131,8 @@ def explain(results: list[CaseResult], hints: Optional[tuple[dict[str, Any], ...
             n = sum(1 for r in rs if KINDS[h["kind"]](h, r))
             if n and n >= h.get("min_share", 0.5) * len(rs):
                 matched.append((h["id"], n, h["text"]))
+        named = {m[0] for m in matched}
+        by_id = {h["id"]: h for h in hints}
+        matched = [m for m in matched if not named & set(by_id[m[0]].get("unless", ()))]
         out.append(OpExplanation(op, len(rs), total[op], shown, matched))
     return out

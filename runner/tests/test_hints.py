@@ -68,6 +68,8 @@ def test_steps_are_shown_element_by_element_and_ulps_across_a_sign_change_are_no
     write_text(rep, out, max_failures=3, color=False)
     text = out.getvalue()
     assert "steps, element by element" in text and "(chars)" not in text
+    # a real bug is not called rounding: another boundary order fails tolerant too
+    assert not any(e.hints for e in explain(r.results)), [e.hints for e in explain(r.results)]
     r = run("pq-zero-sign", "clip/lb_pq.json", "strict")
     diffs = [d for x in r.results for d in x.diffs]
     assert diffs and all(d.ulps is None and d.abs_diff == 0 and "-0.0 vs +0.0" in d.reason for d in diffs)
