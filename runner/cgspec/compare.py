@@ -269,4 +269,6 @@ def cs_tolerant(want: Any, got: Any, node: dict[str, Any], args: dict[str, Any],
     return compare(want, got, node, level, args)
 
 
+# the tolerant rules an op's result may declare ("tolerant_rule"), with the section stating each
 TOLERANT_RULES = {"cs_tolerant": cs_tolerant}
+TOLERANT_RULE_SPEC = {"cs_tolerant": "spec/clip.md#cs-tolerant"}

@@ -10,7 +10,7 @@ from typing import Any, Callable, Optional
 
 from .cases import Case
 from .catalogue import Catalogue, catalogue
-from .compare import TOLERANT_RULES, Diff, compare
+from .compare import TOLERANT_RULE_SPEC, TOLERANT_RULES, Diff, compare
 from .session import Diagnostics, Process, await_reply, greet
 
 OUTCOMES = ("pass", "acceptable", "fail", "error-mismatch", "unsupported", "crash", "timeout", "protocol-error")
@@ -89,7 +89,7 @@ def judge(case: Case, reply: dict[str, Any], level: str, cat: Catalogue) -> tupl
     if level == "tolerant":
         rule = node.get("tolerant_rule")
         if rule and not TOLERANT_RULES[rule](data["expect"], reply["value"], node, case.args, level):
-            return "acceptable", diffs, f"within the op's tolerant rule ({rule}: {cat.ops[case.op].spec}-tolerant)"
+            return "acceptable", diffs, f"within the op's tolerant rule ({TOLERANT_RULE_SPEC[rule]})"
         for alt in data.get("acceptable", []):
             if not compare(alt, reply["value"], node, level, case.args):
                 return "acceptable", diffs, "matches an alternative listed in `acceptable`"

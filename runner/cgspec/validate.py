@@ -14,6 +14,7 @@ from referencing import Registry, Resource
 
 from .cases import display_path, load_file
 from .catalogue import Catalogue, catalogue
+from .compare import TOLERANT_RULES
 from .paths import SPEC
 
 TYPES_ID = "https://cgspec.invalid/schema/types.schema.json"
@@ -101,6 +102,9 @@ def validate_files(files: list[Path], cat: Catalogue | None = None) -> tuple[lis
         if op is None:
             problems.append(Problem(name, "op", f"{doc['op']!r} is not in the op catalogue"))
             continue
+        rule = op.result.get("tolerant_rule")
+        if rule is not None and rule not in TOLERANT_RULES:
+            problems.append(Problem(name, "op", f"{op.name} declares an unknown tolerant_rule {rule!r}"))
         if doc["spec"].split("#")[0] != op.spec.split("#")[0]:
             problems.append(Problem(name, "spec", f"{doc['spec']} is not the op's chapter ({op.spec})"))
         expect_v = Draft202012Validator(type_schema(op.result, result=True), registry=registry)

@@ -201,7 +201,10 @@ def _cpp_decode(name: str, node: dict[str, Any]) -> str:
     k = kind(node)
     if k == "string":
         allowed = ", ".join(json.dumps(e) for e in node.get("enum", []))
-        return f'as_string(a, "{name}", {{{allowed}}})'
+        call = f'as_string(a, "{name}", {{{allowed}}})'
+        if node.get("optional"):         # absent: the catalogue's default (spec/numerics.md)
+            return f'(a.contains("{name}") ? {call} : std::string({json.dumps(node["default"])}))'
+        return call
     return {"number": "as_number", "int": "as_int", "bool": "as_bool", "point": "as_point", "vec3": "as_vec3",
             "window": "as_window", "image": "as_image", "object": "as_object",
             "json": "as_json"}[k] + f'(a, "{name}")'
@@ -243,7 +246,10 @@ def _rust_decode(name: str, node: dict[str, Any]) -> str:
     k = kind(node)
     if k == "string":
         allowed = ", ".join(json.dumps(e) for e in node.get("enum", []))
-        return f'as_string(a, "{name}", &[{allowed}])?'
+        call = f'as_string(a, "{name}", &[{allowed}])?'
+        if node.get("optional"):         # absent: the catalogue's default (spec/numerics.md)
+            return f'if a.get("{name}").is_some() {{ {call} }} else {{ {json.dumps(node["default"])}.to_string() }}'
+        return call
     return {"number": "as_number", "int": "as_int", "bool": "as_bool", "point": "as_point", "vec3": "as_vec3",
             "window": "as_window", "image": "as_image", "object": "as_object",
             "json": "as_json"}[k] + f'(a, "{name}")?'
@@ -284,7 +290,10 @@ def _java_decode(name: str, node: dict[str, Any]) -> str:
     k = kind(node)
     if k == "string":
         allowed = ", ".join(json.dumps(e) for e in node.get("enum", []))
-        return f'asString(a, "{name}", Set.of({allowed}))'
+        call = f'asString(a, "{name}", Set.of({allowed}))'
+        if node.get("optional"):         # absent: the catalogue's default (spec/numerics.md)
+            return f'(a.has("{name}") ? {call} : {json.dumps(node["default"])})'
+        return call
     return {"number": "asNumber", "int": "asInt", "bool": "asBool", "point": "asPoint", "vec3": "asVec3",
             "window": "asWindow", "image": "asImage", "object": "asObject", "json": "asJson"}[k] + f'(a, "{name}")'
 

@@ -36,6 +36,8 @@ OUTCODE = {
         code |= 2
     elif x < window.xmin:
         code |= 1
+    if numbering == "lecture":             # the slide's above, left, below, right = 8, 4, 2, 1
+        code = (code & 8) | (2 if code & 4 else 0) | (1 if code & 2 else 0) | (4 if code & 1 else 0)
     return code'''),
     "cpp": ('    throw Unsupported("clip.outcode");', '''\
     const double x = point[0], y = point[1];
@@ -45,6 +47,8 @@ OUTCODE = {
     int code = 0;
     if (y > window.ymax) code |= 8; else if (y < window.ymin) code |= 4;
     if (x > window.xmax) code |= 2; else if (x < window.xmin) code |= 1;
+    if (numbering == "lecture")
+        code = (code & 8) | ((code & 4) ? 2 : 0) | ((code & 2) ? 1 : 0) | ((code & 1) ? 4 : 0);
     return code;'''),
     "rust": ('    Err(Error::unsupported("clip.outcode"))', '''\
     let [x, y] = point;
@@ -58,6 +62,10 @@ OUTCODE = {
     let mut code = 0;
     if y > w.ymax { code |= 8 } else if y < w.ymin { code |= 4 }
     if x > w.xmax { code |= 2 } else if x < w.xmin { code |= 1 }
+    if numbering == "lecture" {
+        let b = move |bit: i64, to: i64| if code & bit != 0 { to } else { 0 };
+        code = (code & 8) | b(4, 2) | b(2, 1) | b(1, 4);
+    }
     Ok(json!(code))'''),
     "java": ('        throw new Unsupported("clip.outcode");', '''\
         double x = point.x(), y = point.y();
@@ -68,6 +76,8 @@ OUTCODE = {
         int code = 0;
         if (y > window.ymax()) code |= 8; else if (y < window.ymin()) code |= 4;
         if (x > window.xmax()) code |= 2; else if (x < window.xmin()) code |= 1;
+        if (numbering.equals("lecture"))
+            code = (code & 8) | ((code & 4) != 0 ? 2 : 0) | ((code & 2) != 0 ? 1 : 0) | ((code & 1) != 0 ? 4 : 0);
         return integer(code);'''),
 }
 
