@@ -1,4 +1,5 @@
-"""The `cgspec` command: run, list, validate (DESIGN.md, "The cgspec command")."""
+"""The `cgspec` command: run vectors on implementations (spec/protocol.md, spec/cases.md), list the ops,
+validate the vector files, fuzz implementations against each other; `cgspec --help` for the rest."""
 
 from __future__ import annotations
 
@@ -62,13 +63,13 @@ def cmd_run(a: argparse.Namespace) -> int:
     if a.output:
         with open(a.output, "w", encoding="utf-8") as out:
             if a.format == "text":
-                write_text(rep, out, a.max_failures, color=False)
+                write_text(rep, out, a.max_failures, color=False, max_per_op=a.max_failures_per_op)
             else:
                 writers[a.format](rep, out)
         if not a.quiet:
-            write_text(rep, sys.stdout, a.max_failures)
+            write_text(rep, sys.stdout, a.max_failures, max_per_op=a.max_failures_per_op)
     elif a.format == "text":
-        write_text(rep, sys.stdout, a.max_failures)
+        write_text(rep, sys.stdout, a.max_failures, max_per_op=a.max_failures_per_op)
     else:
         writers[a.format](rep, sys.stdout)
     return 0 if rep.ok else 1
@@ -211,6 +212,8 @@ def build_parser(argv: Optional[list[str]] = None) -> argparse.ArgumentParser:
     r.add_argument("--format", choices=("text", "json", "junit"), default="text")
     r.add_argument("--output", metavar="FILE", help="write the report here (text summary still on stdout)")
     r.add_argument("--max-failures", type=int, default=25, help="non-passing cases shown per implementation in text")
+    r.add_argument("--max-failures-per-op", type=int, default=None, metavar="N",
+                   help="at most N non-passing cases shown per op (so one broken op does not hide the others)")
     r.add_argument("--start-timeout", type=float, default=10.0, help="seconds to wait for hello (default 10)")
     r.add_argument("--window", type=int, default=256, help="calls in flight (default 256)")
     r.add_argument("--max-failed-sessions", type=int, default=Settings.max_failed_sessions, metavar="N",

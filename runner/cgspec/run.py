@@ -11,7 +11,7 @@ import orjson
 
 from .cases import Case
 from .catalogue import Catalogue, catalogue
-from .compare import Diff, compare
+from .compare import TOLERANT_RULE_SPEC, TOLERANT_RULES, Diff, compare
 from .impls import Implementation
 from .session import SLOW, Diagnostics, Process, Settings, await_reply, start, stop
 
@@ -85,12 +85,15 @@ def judge(case: Case, reply: dict[str, Any], level: str, cat: Catalogue) -> tupl
     if kind == "error":
         return "error-mismatch", [], f"expected a result, got error {reply['code']!r}: {reply.get('message', '')}"
     node = cat.ops[case.op].result if case.op in cat.ops else {}
-    diffs = compare(data["expect"], reply["value"], node, level)
+    diffs = compare(data["expect"], reply["value"], node, level, args=case.args)
     if not diffs:
         return "pass", [], ""
     if level == "tolerant":
+        rule = node.get("tolerant_rule")
+        if rule and not TOLERANT_RULES[rule](data["expect"], reply["value"], node, case.args, level):
+            return "acceptable", diffs, f"within the op's tolerant rule ({TOLERANT_RULE_SPEC[rule]})"
         for alt in data.get("acceptable", []):
-            if not compare(alt, reply["value"], node, level):
+            if not compare(alt, reply["value"], node, level, args=case.args):
                 return "acceptable", diffs, "matches an alternative listed in `acceptable`"
     return "fail", diffs, ""
 

@@ -173,7 +173,11 @@ def segment_args(draw, nonfinite: bool = False) -> dict[str, Any]:
 @st.composite
 def point_window_args(draw, nonfinite: bool = False) -> dict[str, Any]:
     w = draw(windows(nonfinite))
-    return {"point": draw(near_window(w, nonfinite)), "window": w}
+    args = {"point": draw(near_window(w, nonfinite)), "window": w}
+    numbering = draw(st.sampled_from([None, "spec", "lecture"]))    # optional: absent is "spec"
+    if numbering is not None:
+        args["numbering"] = numbering
+    return args
 
 
 @st.composite
@@ -542,6 +546,8 @@ def args_for(op: str, nonfinite: bool = False) -> st.SearchStrategy[dict[str, An
         s = OP_STRATEGIES[op](nonfinite)
     else:
         spec = catalogue().ops[op]
-        s = st.fixed_dictionaries({k: from_type(v, nonfinite) for k, v in spec.args.items()})
+        s = st.fixed_dictionaries(
+            {k: from_type(v, nonfinite) for k, v in spec.args.items() if not v.get("optional")},
+            optional={k: from_type(v, nonfinite) for k, v in spec.args.items() if v.get("optional")})
     s = s.map(_encode)
     return s if nonfinite else s.filter(lambda a: not has_nonfinite(a))

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -12,6 +14,7 @@ from referencing import Registry, Resource
 
 from .cases import display_path, load_file
 from .catalogue import Catalogue, catalogue
+from .compare import TOLERANT_RULES
 from .paths import SPEC
 
 TYPES_ID = "https://cgspec.invalid/schema/types.schema.json"
@@ -73,8 +76,16 @@ def type_schema(node: dict[str, Any], result: bool) -> dict[str, Any]:
 
 
 def args_schema(op_args: dict[str, Any]) -> dict[str, Any]:
-    return {"type": "object", "required": list(op_args),
+    return {"type": "object", "required": [k for k, v in op_args.items() if not v.get("optional")],
             "properties": {k: type_schema(v, result=False) for k, v in op_args.items()}}
+
+
+@lru_cache(maxsize=None)
+def _anchors(chapter: str) -> frozenset[str]:
+    """The `<a id="…">` anchors of a spec chapter (spec/bump.md)."""
+    path = SPEC.parent / chapter
+    text = path.read_text(encoding="utf-8") if path.is_file() else ""
+    return frozenset(re.findall(r'<a id="([^"]+)"></a>', text))
 
 
 def validate_files(files: list[Path], cat: Catalogue | None = None) -> tuple[list[Problem], int]:
@@ -101,6 +112,9 @@ def validate_files(files: list[Path], cat: Catalogue | None = None) -> tuple[lis
         if op is None:
             problems.append(Problem(name, "op", f"{doc['op']!r} is not in the op catalogue"))
             continue
+        rule = op.result.get("tolerant_rule")
+        if rule is not None and rule not in TOLERANT_RULES:
+            problems.append(Problem(name, "op", f"{op.name} declares an unknown tolerant_rule {rule!r}"))
         if doc["spec"].split("#")[0] != op.spec.split("#")[0]:
             problems.append(Problem(name, "spec", f"{doc['spec']} is not the op's chapter ({op.spec})"))
         if "case_count" in doc and doc["case_count"] != len(doc["cases"]):
@@ -115,6 +129,12 @@ def validate_files(files: list[Path], cat: Catalogue | None = None) -> tuple[lis
             if c["id"] in seen:
                 problems.append(Problem(name, where, f"id already used in {seen[c['id']]}"))
             seen[c["id"]] = name
+            if "spec" in c:
+                chapter, _, anchor = c["spec"].partition("#")
+                if chapter != op.spec.split("#")[0]:
+                    problems.append(Problem(name, where, f"spec {c['spec']} is not in the op's chapter ({op.spec})"))
+                elif anchor not in _anchors(chapter):
+                    problems.append(Problem(name, where, f"spec {c['spec']}: no such anchor in {chapter}"))
             for flag in c.get("flags", []):
                 if flag not in notes:
                     problems.append(Problem(name, where, f"flag {flag!r} has no entry in notes"))

@@ -6,7 +6,7 @@ invalid_argument, ahead of any out_of_range or degenerate the op itself raises."
 from __future__ import annotations
 
 from .. import texture
-from .codec import enum, image, integer, number, window
+from .codec import enum, image, integer, number, optional_enum, window
 
 
 OPS = {
@@ -15,7 +15,8 @@ OPS = {
     "texture.tile": lambda a: texture.tile(number(a, "x"), number(a, "y"), integer(a, "width"),
                                            integer(a, "height"), enum(a, "mode", texture.MODES)),
     "texture.stretch": lambda a: texture.stretch(number(a, "x"), number(a, "y"), window(a, "region"),
-                                                 integer(a, "width"), integer(a, "height")),
+                                                 integer(a, "width"), integer(a, "height"),
+                                                 optional_enum(a, "orientation", texture.ORIENTATIONS, "upright")),
     "texture.sample": lambda a: texture.sample(image(a, "image"), integer(a, "h"), integer(a, "v"),
                                                number(a, "full_factor")),
 }

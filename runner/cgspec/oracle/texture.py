@@ -224,7 +224,7 @@ def _stretch_cell(t: float, n: int) -> int:
     return exact_floor(t)
 
 
-def op_stretch(x, y, region, width, height) -> list[int]:
+def op_stretch(x, y, region, width, height, orientation: str = "upright") -> list[int]:
     xmin, ymin, xmax, ymax = region
     rw = fsub(xmax, xmin)
     rh = fsub(ymax, ymin)
@@ -233,7 +233,7 @@ def op_stretch(x, y, region, width, height) -> list[int]:
     if rw == 0 or rh == 0:
         raise _deg("flat region")
     ox = fsub(x, xmin)
-    oy = fsub(ymax, y)
+    oy = fsub(ymax, y) if orientation == "upright" else fsub(y, ymin)
     sx = fdiv(ox, rw)
     sy = fdiv(oy, rh)
     tx = fmul(sx, to_double(Fraction(width)))
@@ -534,6 +534,24 @@ def exact_bary(a, b, c, p) -> tuple[Fraction, Fraction, Fraction] | None:
     return (1 - beta - gamma, beta, gamma)
 
 
+def triangle_arithmetic_exact(a, b, c, p) -> bool:
+    """Whether every operation of op_triangle up to beta's and gamma's numerators is exact, so
+    that no other order or fused multiply-add can change them (a weight computed as 0 is then
+    0 in every honest port; otherwise an exact 0, at a vertex, may come out as +-1e-17)."""
+    A, B, C, P = ([Fraction(x) for x in v] for v in (a, b, c, p))
+    v = [[B[i] - A[i] for i in range(3)], [C[i] - A[i] for i in range(3)], [P[i] - A[i] for i in range(3)]]
+    if any(Fraction(float(x)) != x for w in v for x in w):
+        return False
+    terms = [x * y for i, j in ((0, 0), (0, 1), (1, 1), (2, 0), (2, 1)) for x, y in zip(v[i], v[j])]
+    if any(Fraction(float(t)) != t for t in terms):
+        return False
+    dot = lambda x, y: sum(x[i] * y[i] for i in range(3))  # noqa: E731
+    d00, d01, d11, d20, d21 = dot(v[0], v[0]), dot(v[0], v[1]), dot(v[1], v[1]), dot(v[2], v[0]), dot(v[2], v[1])
+    parts = [d00, d01, d11, d20, d21, d00 * d11, d01 * d01, d11 * d20, d01 * d21, d00 * d21, d01 * d20,
+             d11 * d20 - d01 * d21, d00 * d21 - d01 * d20]
+    return all(Fraction(float(x)) == x for x in parts)
+
+
 def exact_inside(a, b, c, p) -> bool | None:
     bc = exact_bary(a, b, c, p)
     return None if bc is None else all(x >= 0 for x in bc)
@@ -596,7 +614,10 @@ def _e_stretch(a):
     _finite_or_invalid(x, y, *reg)
     if reg[0] > reg[2] or reg[1] > reg[3]:
         raise _inv("inverted region")
-    return op_stretch(x, y, reg, w, h)
+    orientation = a.get("orientation", "upright") if isinstance(a, dict) else "upright"
+    if orientation not in ("upright", "tile"):
+        raise _inv("orientation")
+    return op_stretch(x, y, reg, w, h, orientation)
 
 
 def _e_sample(a):

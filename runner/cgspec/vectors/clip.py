@@ -21,10 +21,12 @@ from .common import CaseFile, used_notes, window
 NOTES: dict[str, str] = {
     # regions and positions
     "region-inside": "A point inside the window: outcode 0.",
+    "numbering-spec": "The numbering argument: spec (the default when absent) is TOP = 8, BOTTOM = 4, RIGHT = 2, LEFT = 1.",
+    "numbering-lecture": "numbering lecture: the slide's diagram, bits above, left, below, right = 8, 4, 2, 1 (spec/clip.md#outcode-numbering).",
     "region-top": "Above the window only (y > ymax): TOP = 8.",
     "region-bottom": "Below the window only (y < ymin): BOTTOM = 4.",
-    "region-left": "Left of the window only (x < xmin): LEFT = 1; the slide's bit naming gives 4 here (errata 3).",
-    "region-right": "Right of the window only (x > xmax): RIGHT = 2; the slide's bit naming gives 1 here.",
+    "region-left": "Left of the window only (x < xmin): LEFT = 1; the slide's numbering (numbering lecture) gives 4 here.",
+    "region-right": "Right of the window only (x > xmax): RIGHT = 2; the slide's numbering (numbering lecture) gives 1 here.",
     "region-top-left": "The top-left outer region: TOP | LEFT = 9.",
     "region-top-right": "The top-right outer region: TOP | RIGHT = 10.",
     "region-bottom-left": "The bottom-left outer region: BOTTOM | LEFT = 5.",
@@ -87,6 +89,7 @@ NOTES: dict[str, str] = {
     "grid": "Oracle case: integer or half/quarter-integer grid segment: ties, edges, corners and zero-width windows are common.",
     "boundary-heavy": "Oracle case: endpoints exactly on edges and corners or a few ulps off them, segments through a corner +- 1 ulp, segments nearly along an edge.",
     "knife-edge": "The spec pipeline's discrete outcome (accept or reject) differs from the exact geometry's, on a single rounding: expect holds the pipeline's result, acceptable the exact one (rounded to nearest).",
+    "worked-example": "A worked example of spec/clip.md's prose (#lb-endpoint, #knife-edges), as a vector, for both algorithms.",
     "lb-unclipped-clamped": "An endpoint Liang-Barsky leaves unclipped (t rounded to exactly 0 or 1) lies outside the window; spec/clip.md#lb-endpoint clamps it onto the border, so accepted results stay in the closed window.",
 }
 
@@ -547,10 +550,28 @@ ORACLE_CASES: dict[str, Callable[[], list[dict[str, Any]]]] = {
 }
 
 
+# cases whose rule lives in another section than their op's (spec/cases.md#case): id prefix -> anchor
+CASE_ANCHORS = {
+    "outcode/lecture-": "outcode-numbering", "outcode/numbering-": "outcode-numbering",
+    "outcode/unknown-numbering": "outcode-numbering",
+    "cs/worked-corner-third": "knife-edges", "cs/worked-huge-left-miss": "knife-edges",
+    "cs/worked-": "lb-endpoint",
+    "lb/worked-corner-third": "knife-edges", "lb/worked-huge-left-miss": "knife-edges",
+    "lb/worked-": "lb-endpoint",
+}
+
+
+def _anchored(c: dict[str, Any]) -> dict[str, Any]:
+    for prefix, anchor in CASE_ANCHORS.items():      # the first (most specific) match wins
+        if c["id"].startswith(prefix):
+            return {**c, "spec": f"spec/clip.md#{anchor}"}
+    return c
+
+
 def case_files() -> list[CaseFile]:
     """Every clip file, hand cases first."""
     files = []
     for name, op, spec in FILES:
-        cases = list(hand_clip.HAND[op]) + ORACLE_CASES[op]()
+        cases = [_anchored(c) for c in hand_clip.HAND[op]] + ORACLE_CASES[op]()
         files.append(CaseFile(f"clip/{name}", op, spec, used_notes(NOTES, cases), cases))
     return files

@@ -150,7 +150,8 @@ def stretch_acceptable(args: dict[str, Any], value: Any) -> list | None:
     """Every texel pair another operation order may reach near a boundary."""
     reg = args["region"]
     cx = _axis_candidates(args["x"], reg["xmin"], reg["xmax"], args["width"], flip=False) | {value[0]}
-    cy = _axis_candidates(args["y"], reg["ymin"], reg["ymax"], args["height"], flip=True) | {value[1]}
+    upright = args.get("orientation", "upright") == "upright"
+    cy = _axis_candidates(args["y"], reg["ymin"], reg["ymax"], args["height"], flip=upright) | {value[1]}
     alts = [[i, j] for i in sorted(cx) for j in sorted(cy) if [i, j] != value]
     return alts or None
 
@@ -207,6 +208,41 @@ def oracle_cases(op: str, d: OracleDraws) -> list[dict[str, Any]]:
     return out
 
 
+N_TILE_ORIENTED = 60
+
+
+def stretch_tile_cases() -> list[dict[str, Any]]:
+    """texture.stretch with orientation "tile": a family of its own (its own seed and ids), so
+    that the published stretch/oracle-* cases keep their draws."""
+    seed = DRAWS["texture.stretch"].seed + 1
+    r = random.Random(seed)
+    gen = gen_stretch(r)
+    out: list[dict[str, Any]] = []
+    draw = 0
+    while len(out) < N_TILE_ORIENTED:
+        what, args = next(gen)
+        draw += 1
+        args = dict(args, orientation="tile")
+        kind, value = O.outcome("texture.stretch", args)
+        c: dict[str, Any] = {
+            "id": f"stretch/tile-oracle-{len(out) + 1:04d}",
+            "description": f"Oracle, orientation tile (row 0 along ymin): {what}.",
+            "flags": ["oracle", "orientation-tile"], "provenance": "oracle", "oracle": FRACTIONS,
+            "derivation": f"random.Random({seed}), draw {draw}; expected by cgspec.oracle.texture.evaluate.",
+            "args": args,
+        }
+        if kind == "error":
+            c["expect_error"] = value
+        else:
+            c["expect"] = value
+            acc = stretch_acceptable(args, value)
+            if acc:
+                c["acceptable"] = acc
+                c["flags"] = ["oracle", "orientation-tile", "knife-edge"]
+        out.append(c)
+    return out
+
+
 def area_case_files(folder: str, draws: dict[str, OracleDraws]) -> list[CaseFile]:
     """The files of hand_texture.ALL under cases/<folder>/: hand cases, then oracle cases."""
     files = []
@@ -214,6 +250,8 @@ def area_case_files(folder: str, draws: dict[str, OracleDraws]) -> list[CaseFile
         if not rel.startswith(folder + "/"):
             continue
         cases = list(hand) + oracle_cases(op, draws[op])
+        if op == "texture.stretch":
+            cases += stretch_tile_cases()
         merged = dict(notes)
         merged.update(ORACLE_NOTES)
         if any("knife-edge" in c.get("flags", []) for c in cases) and "knife-edge" not in merged:
