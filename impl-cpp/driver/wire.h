@@ -65,6 +65,12 @@ E enumeration(const json &args, const std::string &name, const E (&values)[N]) {
     throw invalid(name + " must be one of " + list);
 }
 
+// An optional enum argument: absent, `fallback`; present, decoded as enumeration() does.
+template <typename E, size_t N>
+E optional_enumeration(const json &args, const std::string &name, const E (&values)[N], E fallback) {
+    return args.is_object() && !args.contains(name) ? fallback : enumeration(args, name, values);
+}
+
 // --- Encoding. Doubles are JSON numbers (nlohmann writes the shortest round-trip
 // form and -0.0 as `-0.0`); a non-finite value becomes its string. ---
 

@@ -114,10 +114,9 @@ void register_bump_ops(OpTable &ops) {
         double bu = number(a, "bu");
         double bv = number(a, "bv");
         // `form` is optional (spec/bump.md#apply-lecture): absent means "spec".
-        std::string form = a.is_object() && !a.contains("form")
-                               ? std::string("spec")
-                               : enumeration(a, "form", {"spec", "lecture"});
-        return encode(form == "lecture" ? apply_lecture(n, du, dv, bu, bv)
+        static const ApplyForm kApplyForms[] = {ApplyForm::Spec, ApplyForm::Lecture};
+        ApplyForm form = optional_enumeration(a, "form", kApplyForms, ApplyForm::Spec);
+        return encode(form == ApplyForm::Lecture ? apply_lecture(n, du, dv, bu, bv)
                                         : apply(n, du, dv, bu, bv));
     };
     ops["bump.image_gradient"] = [](const json &a) {

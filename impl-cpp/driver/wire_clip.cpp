@@ -61,11 +61,8 @@ void register_clip_ops(OpTable &ops) {
         Point2 p = point(a, "point");
         Window w = window(a, "window");
         // `numbering` is optional, checked after point and window (spec/clip.md#outcode-numbering).
-        Numbering n = a.is_object() && !a.contains("numbering")
-                          ? Numbering::Spec
-                          : (enumeration(a, "numbering", {"spec", "lecture"}) == "lecture"
-                                 ? Numbering::Lecture
-                                 : Numbering::Spec);
+        static const Numbering kNumberings[] = {Numbering::Spec, Numbering::Lecture};
+        Numbering n = optional_enumeration(a, "numbering", kNumberings, Numbering::Spec);
         return json(renumber_outcode(outcode(p, w), n));
     };
     ops["clip.cs_classify"] = [](const json &a) {

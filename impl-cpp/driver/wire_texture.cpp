@@ -48,11 +48,8 @@ void register_texture_ops(OpTable &ops) {
         int64_t width = integer(a, "width");
         int64_t height = integer(a, "height");
         // `orientation` is optional, checked last (spec/texture.md#stretch).
-        Orientation o = a.is_object() && !a.contains("orientation")
-                            ? Orientation::Upright
-                            : (enumeration(a, "orientation", {"upright", "tile"}) == "tile"
-                                   ? Orientation::Tile
-                                   : Orientation::Upright);
+        static const Orientation kOrientations[] = {Orientation::Upright, Orientation::Tile};
+        Orientation o = optional_enumeration(a, "orientation", kOrientations, Orientation::Upright);
         return encode(stretch(x, y, region, width, height, o));
     };
     ops["texture.sample"] = [](const json &a) {

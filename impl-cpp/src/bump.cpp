@@ -38,6 +38,8 @@ const char *to_string(Pattern p) {
     return "?";
 }
 
+const char *to_string(ApplyForm f) { return f == ApplyForm::Spec ? "spec" : "lecture"; }
+
 const char *to_string(Edge e) { return e == Edge::Clamp ? "clamp" : "wrap"; }
 
 namespace {

@@ -27,6 +27,8 @@ const char *to_string(CsClass c) {
     return "?";
 }
 
+const char *to_string(Numbering n) { return n == Numbering::Spec ? "spec" : "lecture"; }
+
 const char *to_string(Endpoint e) { return e == Endpoint::P0 ? "p0" : "p1"; }
 
 const char *to_string(LbAction a) {

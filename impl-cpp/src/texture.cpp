@@ -10,6 +10,7 @@ namespace cgref {
 
 const char *to_string(TextureMode m) { return m == TextureMode::Lecture ? "lecture" : "periodic"; }
 const char *to_string(StripeColor c) { return c == StripeColor::Red ? "red" : "blue"; }
+const char *to_string(Orientation o) { return o == Orientation::Upright ? "upright" : "tile"; }
 const char *to_string(CheckColor c) { return c == CheckColor::Cyan ? "cyan" : "magenta"; }
 
 // spec/texture.md#floor-int32

@@ -155,6 +155,9 @@ Vec3 apply(const Vec3 &n, const Vec3 &du, const Vec3 &dv, double bu, double bv);
 // --- spec/bump.md#apply-lecture ---
 
 // The slides' own N' = N + Bu Du - Bv Dv on the vectors as given, not normalised.
+// The form argument of bump.apply (spec/bump.md#apply-lecture).
+enum class ApplyForm { Spec, Lecture };
+const char *to_string(ApplyForm f);
 Vec3 apply_lecture(const Vec3 &n, const Vec3 &du, const Vec3 &dv, double bu, double bv);
 
 // --- spec/bump.md#image-gradient ---

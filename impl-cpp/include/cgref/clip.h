@@ -36,6 +36,7 @@ int outcode(const Point2 &p, const Window &w);
 // spec/clip.md#outcode-numbering: the spec's code in the slide's numbering
 // (above 8, left 4, below 2, right 1), or as is.
 enum class Numbering { Spec, Lecture };
+const char *to_string(Numbering n);
 int renumber_outcode(int code, Numbering numbering);
 
 // spec/clip.md#cs-classify

@@ -55,6 +55,7 @@ Texel tile(double x, double y, int64_t width, int64_t height, TextureMode mode);
 // upright over `region` (y up), clamped to the edge texels.
 // Orientation::Tile puts row 0 along ymin, rows growing with y, as `tile` does.
 enum class Orientation { Upright, Tile };
+const char *to_string(Orientation o);
 Texel stretch(double x, double y, const Window &region, int64_t width, int64_t height,
               Orientation orientation = Orientation::Upright);
 
