@@ -178,6 +178,12 @@ def sample(img: Image, h: int, v: int, full_factor: float) -> tuple[float, float
             raise invalid(f"{name} must be an integer within int64")
     if not math.isfinite(full_factor):
         raise invalid("full_factor must be finite")
+    return texel(img, h, v, full_factor)
+
+
+def texel(img: Image, h: int, v: int, full_factor: float) -> tuple[float, float, float]:
+    """The lookup of sample() after its validation, for a caller that validated img once
+    (spec/render.md#textures): out_of_range outside the image, as sample()."""
     if not (0 <= h < img.width and 0 <= v < img.height):
         raise out_of_range(f"texel ({h}, {v}) is outside the {img.width} x {img.height} image")
     base = (v * img.width + h) * img.channels

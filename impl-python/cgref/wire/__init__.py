@@ -11,11 +11,12 @@ from typing import Any, Callable
 from . import bump as _bump
 from . import clip as _clip
 from . import ppm as _ppm
+from . import render as _render
 from . import texture as _texture
 from .codec import encode
 
 OPS: dict[str, Callable[[dict[str, Any]], Any]] = {}
-for _area in (_clip, _bump, _texture, _ppm):
+for _area in (_clip, _bump, _texture, _ppm, _render):
     OPS.update(_area.OPS)
 
 
