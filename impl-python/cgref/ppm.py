@@ -12,7 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Optional
 
-from .errors import CgError
+from .errors import CgError, invalid
+from .texture import check_image
 
 WS = frozenset(b" \t\n\x0b\x0c\r")            # spec/ppm.md#whitespace: exactly these six bytes
 CR, LF, HASH = 0x0D, 0x0A, 0x23
@@ -170,3 +171,43 @@ def decode_ppm(data: bytes) -> Image:
     else:
         pixels = read_plain_raster(data, pos, n, maxval)
     return Image(width, height, channels, maxval, pixels)
+
+
+# spec/ppm.md#encode -------------------------------------------------------------------
+
+FORMATS = ("P6", "P3")
+LINE_MAX = 70                                   # ppm(5): no line longer than 70 characters
+
+
+def _plain_raster(pixels) -> bytes:
+    out = bytearray()
+    line = 0
+    tokens = [str(s).encode("ascii") for s in pixels]
+    for i, tok in enumerate(tokens):
+        out += tok
+        line += len(tok)
+        last = i == len(tokens) - 1
+        if last or line + 1 + len(tokens[i + 1]) > LINE_MAX:
+            out += b"\n"
+            line = 0
+        else:
+            out += b" "
+            line += 1
+    return bytes(out)
+
+
+def encode_ppm(img, fmt: str) -> bytes:
+    """The unique P6 or P3 file of a colour image; ppm.decode reads it back exactly."""
+    check_image(img)
+    if fmt not in FORMATS:
+        raise invalid("format must be P6 or P3")
+    if img.channels != 3:
+        raise invalid("ppm.encode writes colour images (channels 3)")
+    if img.width < 1 or img.height < 1 or img.width * img.height > LIMIT:
+        raise invalid("width and height must be at least 1 and width * height at most 2^24")
+    header = f"{fmt}\n{img.width} {img.height}\n{img.maxval}\n".encode("ascii")
+    if fmt == "P3":
+        return header + _plain_raster(img.pixels)
+    if img.maxval < 256:
+        return header + bytes(img.pixels)
+    return header + b"".join(s.to_bytes(2, "big") for s in img.pixels)

@@ -107,6 +107,8 @@ class _Walker:
             ok = isinstance(got, int) and not isinstance(got, bool) and got == want
             if not ok:
                 self.diffs.append(Diff(path, want, got, "exact", "integers differ" if isinstance(got, int) else "expected an integer"))
+        elif t == "image" and cmp.startswith("image:"):
+            self.diffs.extend(image_diffs(want, got, cmp, path))
         else:  # bool, string, image, base64, or anything without a finer rule: JSON equality
             self.plain(want, got, path, cmp)
 
@@ -143,6 +145,57 @@ class _Walker:
             self.number(want, got, cmp, path)
         elif type(want) is not type(got) or want != got:
             self.diffs.append(Diff(path, want, got, "exact", "values differ"))
+
+
+@dataclass
+class ImageDiff:
+    """How two images of the same shape differ (spec/render.md#exactness)."""
+    differing: int              # pixels with any sample different
+    beyond: int                 # pixels with a sample more than the bound apart
+    worst: Optional[tuple[int, int, list[int], list[int]]]   # (column, row, want, got) of the largest difference
+    worst_delta: int
+    pixels: int
+
+
+def image_difference(want: dict[str, Any], got: dict[str, Any], bound: int = 0) -> ImageDiff:
+    """Per-pixel comparison of two images whose width, height and channels agree."""
+    w, ch = want["width"], want["channels"]
+    a, b = want["pixels"], got["pixels"]
+    differing = beyond = worst_delta = 0
+    worst = None
+    for i in range(0, len(a), ch):
+        delta = max(abs(a[i + k] - b[i + k]) for k in range(ch))
+        if delta:
+            differing += 1
+            if delta > bound:
+                beyond += 1
+            if delta > worst_delta:
+                worst_delta = delta
+                p = i // ch
+                worst = (p % w, p // w, list(a[i:i + ch]), list(b[i:i + ch]))
+    return ImageDiff(differing, beyond, worst, worst_delta, len(a) // ch if ch else 0)
+
+
+def image_diffs(want: Any, got: Any, comparator: str, path: str) -> list[Diff]:
+    """`image:C:F`: same shape; at most F * pixels pixels with a sample more than C apart."""
+    _, c, f = comparator.split(":")
+    bound, fraction = int(c), float(f)
+    if not isinstance(got, dict) or not isinstance(want, dict):
+        return [Diff(path, want, got, comparator, "expected an image object")]
+    for key in ("width", "height", "channels", "maxval"):
+        if got.get(key) != want.get(key):
+            return [Diff(_fmt(path, key), want.get(key), got.get(key), comparator, "image shapes differ")]
+    px = got.get("pixels")
+    if (not isinstance(px, list) or len(px) != len(want["pixels"])
+            or any(isinstance(s, bool) or not isinstance(s, int) for s in px)):
+        return [Diff(_fmt(path, "pixels"), None, None, comparator, "pixels is not an array of the right number of integers")]
+    d = image_difference(want, got, bound)
+    if d.beyond <= fraction * d.pixels:
+        return []
+    col, row, w_px, g_px = d.worst
+    return [Diff(_fmt(path, "pixels"), w_px, g_px, comparator,
+                 f"{d.beyond} of {d.pixels} pixels differ by more than {bound} (bound {fraction:g} of the pixels), "
+                 f"{d.differing} differ at all; worst at column {col}, row {row}: want {w_px}, got {g_px}")]
 
 
 def compare(want: Any, got: Any, result_node: dict[str, Any], level: str) -> list[Diff]:

@@ -8,7 +8,7 @@ from typing import Any
 
 from .. import ppm
 from ..errors import invalid
-from .codec import arg
+from .codec import arg, enum, image
 
 
 def as_base64(v: Any, what: str) -> bytes:
@@ -28,4 +28,6 @@ def as_base64(v: Any, what: str) -> bytes:
 
 OPS = {
     "ppm.decode": lambda a: ppm.decode_ppm(as_base64(arg(a, "data"), "data")),
+    "ppm.encode": lambda a: base64.b64encode(
+        ppm.encode_ppm(image(a, "image"), enum(a, "format", ppm.FORMATS))).decode("ascii"),
 }

@@ -20,7 +20,8 @@ class SpecError(Exception):
         self.message = message
 
 
-AREA_MODULES = {"clip": "clip", "bump": "bump", "texture": "texture", "uv": "texture", "ppm": "ppm"}
+AREA_MODULES = {"clip": "clip", "bump": "bump", "texture": "texture", "uv": "texture", "ppm": "ppm",
+                "render": "render"}
 
 
 def spec_call(op: str, args: Any) -> Optional[tuple[str, Any]]:
