@@ -29,7 +29,8 @@ add_library(cgref STATIC
   src/texture.cpp
   src/uv.cpp
   src/bump.cpp
-  src/ppm.cpp)
+  src/ppm.cpp
+  src/render.cpp)
 target_include_directories(cgref PUBLIC include)
 
 # JSON <-> library types, the op table and the protocol loop.
@@ -39,6 +40,7 @@ add_library(cgref_wire STATIC
   driver/wire_texture.cpp
   driver/wire_bump.cpp
   driver/wire_ppm.cpp
+  driver/wire_render.cpp
   driver/serve.cpp)
 target_include_directories(cgref_wire PUBLIC driver)
 target_link_libraries(cgref_wire PUBLIC cgref nlohmann_json::nlohmann_json)

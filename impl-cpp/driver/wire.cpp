@@ -134,6 +134,7 @@ const OpTable &op_table() {
         register_texture_ops(ops);
         register_bump_ops(ops);
         register_ppm_ops(ops);
+        register_render_ops(ops);
         // Later areas: ...
         return ops;
     }();

@@ -71,6 +71,7 @@ void register_clip_ops(OpTable &ops);
 void register_texture_ops(OpTable &ops);  // texture.* and uv.*
 void register_bump_ops(OpTable &ops);
 void register_ppm_ops(OpTable &ops);
+void register_render_ops(OpTable &ops);
 
 // Every area's ops; built once.
 const OpTable &op_table();

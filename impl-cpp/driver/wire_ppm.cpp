@@ -67,9 +67,31 @@ json encode(const ppm::Image &img) {
             {"pixels", std::move(pixels)}};
 }
 
+// RFC 4648 section 4, padded: the canonical form decode_base64 accepts.
+std::string encode_base64(const std::vector<uint8_t> &bytes) {
+    static const char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((bytes.size() + 2) / 3 * 4);
+    for (size_t i = 0; i < bytes.size(); i += 3) {
+        uint32_t n = static_cast<uint32_t>(bytes[i]) << 16;
+        if (i + 1 < bytes.size()) n |= static_cast<uint32_t>(bytes[i + 1]) << 8;
+        if (i + 2 < bytes.size()) n |= bytes[i + 2];
+        out.push_back(kAlphabet[(n >> 18) & 63]);
+        out.push_back(kAlphabet[(n >> 12) & 63]);
+        out.push_back(i + 1 < bytes.size() ? kAlphabet[(n >> 6) & 63] : '=');
+        out.push_back(i + 2 < bytes.size() ? kAlphabet[n & 63] : '=');
+    }
+    return out;
+}
+
 }  // namespace
 
 void register_ppm_ops(OpTable &ops) {
+    ops["ppm.encode"] = [](const json &a) {
+        Image img = image(a, "image");
+        std::string f = as_enum(arg(a, "format"), {"P6", "P3"}, "format");
+        return json(encode_base64(ppm::encode_ppm(img, f == "P6" ? ppm::Format::P6 : ppm::Format::P3)));
+    };
     ops["ppm.decode"] = [](const json &a) {
         const json &v = arg(a, "data");
         if (!v.is_string()) throw invalid("data must be a base64 string");

@@ -1,5 +1,6 @@
 // spec/ppm.md: see include/cgref/ppm.h.
 #include "cgref/ppm.h"
+#include "cgref/texture.h"
 
 #include <algorithm>
 
@@ -140,6 +141,50 @@ Image decode_ppm(Bytes d) {
 
 Image decode_ppm(const std::vector<uint8_t> &data) {
     return decode_ppm(Bytes{data.data(), data.size()});
+}
+
+// --- spec/ppm.md#encode ---
+
+namespace {
+
+constexpr size_t LINE_MAX = 70;  // ppm(5): no line longer than 70 characters
+
+void append(std::vector<uint8_t> &out, const std::string &text) {
+    out.insert(out.end(), text.begin(), text.end());
+}
+
+}  // namespace
+
+std::vector<uint8_t> encode_ppm(const cgref::Image &img, Format format) {
+    cgref::check_image(img);
+    if (img.channels != 3) throw cgref::invalid("ppm.encode writes colour images (channels 3)");
+    if (img.width < 1 || img.height < 1 || img.width * img.height > static_cast<int64_t>(LIMIT))
+        throw cgref::invalid("width and height must be at least 1 and width * height at most 2^24");
+    std::vector<uint8_t> out;
+    append(out, std::string(format == Format::P6 ? "P6" : "P3") + "\n" + std::to_string(img.width) +
+                    " " + std::to_string(img.height) + "\n" + std::to_string(img.maxval) + "\n");
+    if (format == Format::P6) {
+        for (int64_t sample : img.pixels) {
+            if (img.maxval >= 256) out.push_back(static_cast<uint8_t>(sample >> 8));
+            out.push_back(static_cast<uint8_t>(sample & 0xFF));
+        }
+        return out;
+    }
+    size_t line = 0;
+    for (size_t i = 0; i < img.pixels.size(); ++i) {
+        std::string token = std::to_string(img.pixels[i]);
+        append(out, token);
+        line += token.size();
+        bool last = i + 1 == img.pixels.size();
+        if (last || line + 1 + std::to_string(img.pixels[i + 1]).size() > LINE_MAX) {
+            out.push_back('\n');
+            line = 0;
+        } else {
+            out.push_back(' ');
+            line += 1;
+        }
+    }
+    return out;
 }
 
 }  // namespace cgref::ppm

@@ -136,6 +136,10 @@ double clip_unit(double r) {
 RGB sample(const Image &img, int64_t h, int64_t v, double full_factor) {
     check_image(img);
     if (!std::isfinite(full_factor)) throw invalid("full_factor must be finite");
+    return texel(img, h, v, full_factor);
+}
+
+RGB texel(const Image &img, int64_t h, int64_t v, double full_factor) {
     // An index outside the array C indexes; also every index into an empty image.
     if (!(0 <= h && h < img.width && 0 <= v && v < img.height))
         throw out_of_range("texel (" + std::to_string(h) + ", " + std::to_string(v) +

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "cgref/image.h"
+
 namespace cgref::ppm {
 
 constexpr uint32_t LIMIT = 1u << 24;        // width * height <= 2^24 pixels
@@ -71,5 +73,10 @@ std::vector<uint16_t> read_plain_raster(Bytes d, size_t pos, size_t n, uint32_t 
 // spec/ppm.md#decode. Throws CgError("malformed", ..., detail).
 Image decode_ppm(Bytes d);
 Image decode_ppm(const std::vector<uint8_t> &data);
+
+// spec/ppm.md#encode: the unique P6 or P3 file of a colour image (an image object as the
+// texture ops take it); invalid_argument for a bad, gray or empty image.
+enum class Format { P6, P3 };
+std::vector<uint8_t> encode_ppm(const cgref::Image &img, Format format);
 
 }  // namespace cgref::ppm

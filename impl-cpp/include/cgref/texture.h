@@ -65,4 +65,8 @@ double clip_unit(double r);
 // spec/texture.md#sample: myImage[h][v] scaled by full_factor / maxval and clipped.
 RGB sample(const Image &img, int64_t h, int64_t v, double full_factor);
 
+// sample's lookup after its validation, for a caller that checked the image once
+// (spec/render.md#textures); out_of_range outside the image, as sample.
+RGB texel(const Image &img, int64_t h, int64_t v, double full_factor);
+
 }  // namespace cgref
