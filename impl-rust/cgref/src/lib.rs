@@ -13,6 +13,7 @@ pub mod errors;
 pub mod image;
 pub mod numerics;
 pub mod ppm;
+pub mod render;
 pub mod texture;
 pub mod uv;
 pub mod vec3;

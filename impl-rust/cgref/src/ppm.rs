@@ -211,6 +211,60 @@ pub fn decode_ppm(data: &[u8]) -> Result<Image> {
     Ok(Image { width, height, channels, maxval, pixels })
 }
 
+// spec/ppm.md#encode --------------------------------------------------------------------
+
+/// The two formats `ppm.encode` writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    P6,
+    P3,
+}
+
+/// ppm(5): no line longer than 70 characters.
+const LINE_MAX: usize = 70;
+
+/// The unique P6 or P3 file of a colour image (spec/ppm.md#encode); invalid_argument for
+/// a bad, gray or empty image.
+pub fn encode_ppm(img: &crate::image::Image, format: Format) -> Result<Vec<u8>> {
+    crate::texture::check_image(img)?;
+    if img.channels != 3 {
+        return Err(CgError::invalid("ppm.encode writes colour images (channels 3)"));
+    }
+    if img.width < 1 || img.height < 1 || img.width * img.height > i64::from(LIMIT) {
+        return Err(CgError::invalid(
+            "width and height must be at least 1 and width * height at most 2^24",
+        ));
+    }
+    let magic = if format == Format::P6 { "P6" } else { "P3" };
+    let mut out = format!("{magic}\n{} {}\n{}\n", img.width, img.height, img.maxval).into_bytes();
+    if format == Format::P6 {
+        for &s in &img.pixels {
+            if img.maxval >= 256 {
+                out.push((s >> 8) as u8);
+            }
+            out.push((s & 0xFF) as u8);
+        }
+        return Ok(out);
+    }
+    let tokens: Vec<String> = img.pixels.iter().map(|s| s.to_string()).collect();
+    let mut line = 0;
+    for (i, tok) in tokens.iter().enumerate() {
+        out.extend_from_slice(tok.as_bytes());
+        line += tok.len();
+        match tokens.get(i + 1) {
+            Some(next) if line + 1 + next.len() <= LINE_MAX => {
+                out.push(b' ');
+                line += 1;
+            }
+            _ => {
+                out.push(b'\n');
+                line = 0;
+            }
+        }
+    }
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

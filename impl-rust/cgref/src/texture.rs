@@ -247,6 +247,12 @@ pub fn sample(img: &Image, h: i64, v: i64, full_factor: f64) -> Result<[f64; 3]>
     if !full_factor.is_finite() {
         return Err(CgError::invalid("full_factor must be finite"));
     }
+    texel(img, h, v, full_factor)
+}
+
+/// [`sample`]'s lookup after its validation, for a caller that checked the image once
+/// (spec/render.md#textures); out_of_range outside the image, as `sample`.
+pub fn texel(img: &Image, h: i64, v: i64, full_factor: f64) -> Result<[f64; 3]> {
     if !((0..img.width).contains(&h) && (0..img.height).contains(&v)) {
         return Err(CgError::out_of_range(format!(
             "texel ({h}, {v}) is outside the {} x {} image",

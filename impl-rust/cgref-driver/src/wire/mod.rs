@@ -7,6 +7,7 @@ pub mod bump;
 pub mod clip;
 pub mod codec;
 pub mod ppm;
+pub mod render;
 pub mod texture;
 
 use cgref::Result;
@@ -26,6 +27,7 @@ pub fn op_table() -> OpTable {
     clip::register(&mut table);
     texture::register(&mut table);
     ppm::register(&mut table);
+    render::register(&mut table);
     table
 }
 

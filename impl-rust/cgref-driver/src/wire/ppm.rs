@@ -1,7 +1,7 @@
 //! Protocol bindings of the ppm ops (spec/ops/ppm.json): canonical base64 in, the image
 //! object out.
 
-use super::codec::arg;
+use super::codec::{arg, enumeration, image};
 use super::OpTable;
 use base64::engine::general_purpose::STANDARD;
 use base64::Engine as _;
@@ -13,6 +13,14 @@ pub fn register(table: &mut OpTable) {
     table.insert("ppm.decode", |a| {
         let data = as_base64(arg(a, "data")?, "data")?;
         Ok(to_json(&ppm::decode_ppm(&data)?))
+    });
+    table.insert("ppm.encode", |a| {
+        let img = image(a, "image")?;
+        let format = match enumeration(a, "format", &["P6", "P3"])? {
+            "P6" => ppm::Format::P6,
+            _ => ppm::Format::P3,
+        };
+        Ok(Value::String(STANDARD.encode(ppm::encode_ppm(&img, format)?)))
     });
 }
 
