@@ -220,3 +220,26 @@ mutation: venv $(VENV)/.mutation
 
 bench-fuzz: venv build
 	$(PY) -m cgspec.bench
+
+# --- rendering the lecture's pictures (spec/render.md, issue 12) ---------------------------
+# `make gallery`: every gallery/ scene at full size with the three references, the page and
+# PNGs in build/gallery (the Python reference takes minutes). `make test-gallery`: a small
+# gallery with a student renderer whose bump gradient is swapped, checked in headless
+# Chromium (the same browser setup as test-report).
+GALLERY_DIR := build/gallery
+.PHONY: gallery test-gallery gallery-scenes
+test: test-gallery
+
+gallery: venv build ## render every gallery scene with python, cpp and rust; page in build/gallery
+	$(CGSPEC) gallery $(IMPLS) -o $(GALLERY_DIR)
+
+gallery-scenes: venv ## rewrite gallery/*.json and gallery/images from cgspec.gallery.SCENES
+	$(PY) -m cgspec.gallery --write-scenes
+
+test-gallery: venv report-deps ## the gallery page in headless Chromium, with a deliberately wrong student
+	@mkdir -p build/gallery-test
+	$(CGSPEC) gallery --impl python --impl 'student=env BUG=swap-bu-bv $(PY) runner/tests/fakes/render_student.py' \
+	  --reference python --size 32 --scene 'Big Sphere with Squares' --scene 'Plane with Horizontal Wave' \
+	  -o build/gallery-test || [ $$? = 1 ]
+	cd $(HTML_TEST) && GALLERY=$(CURDIR)/build/gallery-test/index.html SCREENSHOT=$(CURDIR)/build/gallery-test/page.png \
+	  node --test gallery.test.mjs

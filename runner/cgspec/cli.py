@@ -201,6 +201,8 @@ def build_parser() -> argparse.ArgumentParser:
     # grading: grade, rubric, scaffold, report, autograder (spec/grading.md)
     from .grade.commands import add_commands as add_grade_commands
     add_grade_commands(sub)
+    from .gallery import add_command as add_gallery_command
+    add_gallery_command(sub)
     return p
 
 
