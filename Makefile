@@ -243,3 +243,10 @@ test-gallery: venv report-deps ## the gallery page in headless Chromium, with a 
 	  -o build/gallery-test || [ $$? = 1 ]
 	cd $(HTML_TEST) && GALLERY=$(CURDIR)/build/gallery-test/index.html SCREENSHOT=$(CURDIR)/build/gallery-test/page.png \
 	  node --test gallery.test.mjs
+
+# The clip drawings of the report (runner/tests/html/clip_drawing.test.mjs), on test-report's output.
+.PHONY: test-report-drawings
+test: test-report-drawings
+test-report-drawings: test-report ## the report's drawing of a failing clip case, in headless Chromium
+	cd $(HTML_TEST) && RESULTS=$(CURDIR)/$(REPORT_DIR)/results.json REPORT=$(CURDIR)/$(REPORT_DIR)/report.html \
+	  SCREENSHOT=$(CURDIR)/$(REPORT_DIR)/clip-drawing.png node --test clip_drawing.test.mjs

@@ -153,6 +153,7 @@ def case_html(r: dict[str, Any]) -> str:
                        for d in r["diffs"][:50])
         parts.append('<div class="label">diff</div><table class="diff"><thead><tr><th>field</th><th>expected</th>'
                      f'<th>got</th><th>comparator</th><th>ulps</th><th>why</th></tr></thead><tbody>{rows}</tbody></table>')
+    parts.append(picture_html(r))
     if r.get("note"):
         parts.append(f'<div class="label">note</div><pre class="note">{esc(r["note"])}</pre>')
     if r.get("diagnostics"):
@@ -160,6 +161,111 @@ def case_html(r: dict[str, Any]) -> str:
                      f'{esc(chr(10).join(r["diagnostics"][:40]))}</pre>')
     parts.append("</details>")
     return "".join(parts)
+
+
+# --- pictures of failing cases (issue 12): what is easier to see than to read ---------------
+
+CLIP_OPS = ("clip.cs_classify", "clip.cohen_sutherland", "clip.lb_pq", "clip.liang_barsky", "clip.outcode")
+SWATCH_COLOURS = {"red": (1.0, 0.0, 0.0), "blue": (0.0, 0.0, 1.0), "cyan": (0.0, 1.0, 1.0), "magenta": (1.0, 0.0, 1.0)}
+
+
+def _xy(v: Any) -> Optional[tuple[float, float]]:
+    """A finite [x, y] point, else None."""
+    if (isinstance(v, list) and len(v) == 2 and all(isinstance(c, (int, float)) and not isinstance(c, bool)
+                                                    and abs(c) < 1e300 for c in v)):
+        return float(v[0]), float(v[1])
+    return None
+
+
+def _segment(v: Any) -> Optional[tuple[tuple[float, float], tuple[float, float]]]:
+    """The clipped segment of a clip result ({accepted, p0, p1}), or None."""
+    if isinstance(v, dict) and v.get("accepted") is True:
+        a, b = _xy(v.get("p0")), _xy(v.get("p1"))
+        if a and b:
+            return a, b
+    return None
+
+
+def clip_svg(r: dict[str, Any]) -> str:
+    """The window, the input segment (or point), the expected clipped part and the program's."""
+    args = r.get("args") or {}
+    w = args.get("window")
+    if not isinstance(w, dict):
+        return ""
+    try:
+        box = [float(w[k]) for k in ("xmin", "ymin", "xmax", "ymax")]
+    except (KeyError, TypeError, ValueError):
+        return ""
+    if not all(abs(c) < 1e300 for c in box):
+        return ""
+    pts = [p for p in (_xy(args.get("p0")), _xy(args.get("p1")), _xy(args.get("point"))) if p]
+    want, got = _segment(r.get("expect")), _segment(r.get("got"))
+    every = pts + [(box[0], box[1]), (box[2], box[3])] + [p for s in (want, got) if s for p in s]
+    xs, ys = [p[0] for p in every], [p[1] for p in every]
+    span = max(max(xs) - min(xs), max(ys) - min(ys)) or 1.0
+    size, pad = 240.0, 14.0
+    k = (size - 2 * pad) / span
+
+    def X(x: float) -> str:
+        return f"{pad + (x - min(xs)) * k:.2f}"
+
+    def Y(y: float) -> str:                      # y up
+        return f"{size - pad - (y - min(ys)) * k:.2f}"
+
+    el = [f'<rect class="window" x="{X(box[0])}" y="{Y(box[3])}" width="{(box[2] - box[0]) * k:.2f}" '
+          f'height="{(box[3] - box[1]) * k:.2f}" fill="#f6f8fa" stroke="#656d76"/>']
+    if len(pts) >= 2 and "point" not in args:
+        (x0, y0), (x1, y1) = pts[0], pts[1]
+        el.append(f'<line class="input" x1="{X(x0)}" y1="{Y(y0)}" x2="{X(x1)}" y2="{Y(y1)}" '
+                  f'stroke="#8c959f" stroke-dasharray="4 3"/>')
+    for name, seg, colour, width in (("expected", want, "#1a7f37", 5), ("got", got, "#cf222e", 2)):
+        if seg:
+            (x0, y0), (x1, y1) = seg
+            el.append(f'<line class="{name}" x1="{X(x0)}" y1="{Y(y0)}" x2="{X(x1)}" y2="{Y(y1)}" '
+                      f'stroke="{colour}" stroke-width="{width}" stroke-linecap="round" opacity="0.8"/>')
+            el += [f'<circle class="{name}" cx="{X(x)}" cy="{Y(y)}" r="3" fill="{colour}"/>' for x, y in seg]
+    for x, y in pts:
+        el.append(f'<circle class="input" cx="{X(x)}" cy="{Y(y)}" r="2.5" fill="#57606a"/>')
+    legend = ('<div class="label">window (grey box), input (dashed), <span class="pass">expected</span>, '
+              f'<span class="fail">got</span>{"" if got else " (the program accepted nothing)" if want else ""}</div>')
+    return (f'<div class="label">drawing</div><svg class="clip-drawing" data-op="{esc(r.get("op", ""))}" '
+            f'viewBox="0 0 {size:.0f} {size:.0f}" width="{size:.0f}" height="{size:.0f}" role="img">'
+            + "".join(el) + "</svg>" + legend)
+
+
+def _rgb(v: Any, op: str) -> Optional[tuple[float, float, float]]:
+    if isinstance(v, str) and v in SWATCH_COLOURS:
+        return SWATCH_COLOURS[v]
+    if isinstance(v, list) and len(v) == 3 and all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in v):
+        scale = 255.0 if op == "render.shade" else 1.0
+        return tuple(min(1.0, max(0.0, c / scale)) for c in v)  # type: ignore[return-value]
+    return None
+
+
+def swatches_html(r: dict[str, Any]) -> str:
+    """Expected and got colours side by side for the ops whose result is a colour."""
+    op = r.get("op", "")
+    want, got = _rgb(r.get("expect"), op), _rgb(r.get("got"), op)
+    if not want and not got:
+        return ""
+    boxes = []
+    for name, c in (("expected", want), ("got", got)):
+        style = "background:#" + "".join(f"{round(x * 255):02x}" for x in c) if c else "background:none"
+        boxes.append(f'<span class="swatch {name}" title="{name}" style="display:inline-block;width:40px;height:24px;'
+                     f'border:1px solid #656d76;margin-right:6px;{style}"></span>{name} ')
+    return '<div class="label">colours</div><div class="swatches">' + "".join(boxes) + "</div>"
+
+
+def picture_html(r: dict[str, Any]) -> str:
+    """A drawing of a failing case where one helps; nothing for a passing one."""
+    if r.get("outcome") in GOOD:
+        return ""
+    op = r.get("op", "")
+    if op in CLIP_OPS:
+        return clip_svg(r)
+    if op in ("texture.sample", "texture.stripes", "texture.checks", "render.shade"):
+        return swatches_html(r)
+    return ""
 
 
 def grade_html(grade: dict[str, Any]) -> str:
