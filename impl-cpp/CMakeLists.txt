@@ -60,6 +60,7 @@ add_executable(cgref-tests
   tests/test_texture.cpp
   tests/test_bump.cpp
   tests/test_ppm.cpp
+  tests/test_render.cpp
   tests/test_wire.cpp
   tests/test_vectors.cpp)
 target_link_libraries(cgref-tests PRIVATE cgref_wire GTest::gtest GTest::gtest_main)
