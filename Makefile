@@ -222,19 +222,23 @@ bench-fuzz: venv build
 	$(PY) -m cgspec.bench
 
 # --- rendering the lecture's pictures (spec/render.md, issue 12) ---------------------------
-# `make gallery`: every gallery/ scene at full size with the three references, the page and
-# PNGs in build/gallery (the Python reference takes minutes). `make test-gallery`: a small
+# `make gallery`: every gallery/ scene at full size with the three references, one after
+# another; the page and PNGs in build/gallery and each one's render time as a ratio to the
+# reference's in the same run (the Python reference takes several minutes). `make test-gallery`: a small
 # gallery with a student renderer whose bump gradient is swapped, checked in headless
 # Chromium (the same browser setup as test-report).
 GALLERY_DIR := build/gallery
-.PHONY: gallery test-gallery gallery-scenes
+.PHONY: gallery test-gallery gallery-scenes gallery-vectors
 test: test-gallery
 
-gallery: venv build ## render every gallery scene with python, cpp and rust; page in build/gallery
-	$(CGSPEC) gallery $(IMPLS) -o $(GALLERY_DIR)
+gallery: venv build ## render every gallery scene with python, cpp and rust; page and times (x the reference)
+	$(CGSPEC) gallery $(IMPLS) --serial -o $(GALLERY_DIR)
 
 gallery-scenes: venv ## rewrite gallery/*.json and gallery/images from cgspec.gallery.SCENES
 	$(PY) -m cgspec.gallery --write-scenes
+
+gallery-vectors: venv ## rewrite gallery/vectors (16 x 16 oracle images, a minute) and gallery/rubric.toml
+	$(PY) -m cgspec.gallery --write-vectors
 
 test-gallery: venv report-deps ## the gallery page in headless Chromium, with a deliberately wrong student
 	@mkdir -p build/gallery-test

@@ -55,8 +55,8 @@ def _obj(surface: str, pattern: Optional[str] = None, **kw: Any) -> dict[str, An
     return o
 
 
-PLANE_SIZE = (256, 256)            # 2 world units per pixel over [0, 512)^2
-CURVED_SIZE = (300, 300)           # 2 world units per pixel over [-300, 300)^2
+PLANE_SIZE = (512, 512)            # 1 world unit per pixel over [0, 512)^2: the lecture's pixel = point
+CURVED_SIZE = (600, 600)           # 1 world unit per pixel over [-300, 300)^2
 
 
 def _plane(pattern: str, **kw: Any) -> dict[str, Any]:
@@ -75,7 +75,7 @@ def _panels(kinds: list[dict], width: float = 512.0) -> dict[str, Any]:
     step = width / len(kinds)
     objects = [_obj("plane", extent={"xmin": i * step, "ymin": 0.0, "xmax": (i + 1) * step - 8.0, "ymax": 256.0},
                     texture=t) for i, t in enumerate(kinds)]
-    return _scene((256, 128), {"xmin": 0.0, "ymin": 0.0, "xmax": width, "ymax": 256.0}, objects)
+    return _scene((512, 256), {"xmin": 0.0, "ymin": 0.0, "xmax": width, "ymax": 256.0}, objects)
 
 
 def _triangle(a, b, c, ta, tb, tc) -> dict[str, Any]:
@@ -98,7 +98,7 @@ SCENES: list[tuple[str, str, str, dict[str, Any]]] = []
 for _p in ("spheres", "horizontal_wave", "vertical_wave", "ripple", "mesh", "waffle", "dimples", "squares"):
     _kw = {"offset": [256.0, 256.0, 0.0]} if _p == "ripple" else {}
     SCENES.append((f"Plane with {PATTERN_NAMES[_p]}", "bump gallery",
-                   "view [0, 512)^2 at 2 units per pixel, uu = x, vv = y as on the slide, so that the "
+                   "view [0, 512)^2, one unit per pixel, uu = x, vv = y as on the slide, so that the "
                    "lecture's dimples (positive coordinates only) cover the picture"
                    + ("; the ripple's centre moved to the middle of the picture (offset 256, 256)" if _kw else ""),
                    _plane(_p, **_kw)))
@@ -212,6 +212,44 @@ def write_scenes(folder: Path = GALLERY) -> None:
            "scenes": entries,
            "not_reproduced": [{"caption": c, "reason": r} for c, r in NOT_REPRODUCED]}
     (folder / "catalogue.json").write_text(json.dumps(cat, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+
+
+# --- grading by scene: small oracle vectors and a rubric (spec/render.md#gallery) ---------
+
+VECTOR_SIZE = 16
+
+
+def slug(caption: str) -> str:
+    return "".join(c if c.isalnum() else "-" for c in caption.lower()).strip("-").replace("--", "-")
+
+
+def write_vectors(folder: Path = GALLERY, size: int = VECTOR_SIZE) -> list[str]:
+    """gallery/vectors/scenes.json: every scene at size x size, expected images from the
+    independent oracle (cgspec.oracle.render), sphere scenes kept only if libm-robust; and
+    gallery/rubric.toml, one rubric item per scene. Returns the captions left out."""
+    from .oracle import render as oracle
+    from .vectors.common import write_case_file
+    cases, left_out = [], []
+    for doc in load_scenes(folder):
+        scene = sized(resolve_images(doc["scene"], folder), size)
+        image = oracle.render(scene)
+        if oracle.uses_libm(scene) and not oracle.libm_robust(scene, image):
+            left_out.append(doc["caption"])
+            continue
+        cases.append({"id": f"gallery/{slug(doc['caption'])}", "description": f"{doc['caption']} at {size} x {size}: "
+                      f"{doc.get('notes', '')}", "flags": ["gallery"], "provenance": "oracle", "oracle": oracle.ORACLE,
+                      "args": {"scene": scene}, "expect": image})
+    path = write_case_file("../gallery/vectors/scenes.json", "render.scene", "spec/render.md#gallery",
+                           {"gallery": "A lecture picture (gallery/) at a small size, for grading by scene."}, cases)
+    items = "".join(f'\n[[items]]\nop = "render.scene"\nids = ["{c["id"]}"]\nname = "{c["description"].split(" at ")[0]}"\n'
+                    for c in cases)
+    (folder / "rubric.toml").write_text(
+        '# One test per gallery scene (cgspec gallery --write-vectors):\n'
+        '#   cgspec grade SUBMISSION --impl student=CMD --cases gallery/vectors --rubric gallery/rubric.toml\n'
+        'title = "The lecture\'s pictures"\nlevel = "tolerant"\n\n[defaults]\npoints = 1\nshow = "diff"\n' + items,
+        encoding="utf-8")
+    print(f"{path}: {len(cases)} scenes; not libm-robust at {size} x {size}, left out: {left_out or 'none'}")
+    return left_out
 
 
 # --- loading and rendering -------------------------------------------------------------
@@ -399,13 +437,14 @@ def write_page(out: Path, rows: list[Row], ref_label: str, impls: list[str], siz
 
 
 def run_gallery(impl_specs: list[str], reference: Optional[str], size: Optional[int], out: Path,
-                only: list[str], timeout: float, folder: Path = GALLERY) -> tuple[list[Row], dict[str, float]]:
+                only: list[str], timeout: float, folder: Path = GALLERY,
+                serial: bool = False) -> tuple[list[Row], dict[str, float]]:
     docs = [d for d in load_scenes(folder) if not only or any(o.lower() in d["caption"].lower() for o in only)]
     scenes = [sized(resolve_images(d["scene"], folder), size) for d in docs]
     impls = [parse_impl(s) for s in impl_specs] if impl_specs else available_references()
     ref_impl = parse_impl(reference) if reference else next((i for i in impls if i.label in ("cpp", "rust")), impls[0])
     everyone = [ref_impl] + [i for i in impls if i.label != ref_impl.label]
-    with ThreadPoolExecutor(max_workers=len(everyone)) as pool:
+    with ThreadPoolExecutor(max_workers=1 if serial else len(everyone)) as pool:
         results = list(pool.map(lambda i: render_with(i, scenes, timeout), everyone))
     by_label = {i.label: r for i, r in zip(everyone, results)}
     rows = []
@@ -423,9 +462,11 @@ def run_gallery(impl_specs: list[str], reference: Optional[str], size: Optional[
 
 def cmd_gallery(a: argparse.Namespace) -> int:
     out = Path(a.output)
-    rows, times = run_gallery(a.impl, a.reference, a.size, out, a.scene, a.timeout)
+    rows, times = run_gallery(a.impl, a.reference, a.size, out, a.scene, a.timeout, serial=a.serial)
+    base_label = next(iter(times))                       # the reference, rendered in the same run
     for label, t in times.items():
-        print(f"{label}: {len(rows)} scenes in {t:.1f} s")
+        ratio = t / times[base_label] if times[base_label] > 0 else float("nan")
+        print(f"{label}: {len(rows)} scenes in {t:.2f} s ({ratio:.2f} x {base_label})")
     bad = [(r.caption, c.impl) for r in rows for c in r.cells if not c.strict]
     for caption, impl in bad:
         print(f"differs: {caption} ({impl})")
@@ -442,6 +483,8 @@ def add_command(sub) -> None:
     g.add_argument("--size", type=int, default=0, help="render N pixels across (default: the scenes' full size)")
     g.add_argument("--scene", action="append", default=[], metavar="TEXT", help="only scenes whose caption contains TEXT")
     g.add_argument("--timeout", type=float, default=900.0, help="seconds per scene (default 900)")
+    g.add_argument("--serial", action="store_true",
+                   help="one implementation at a time, so that the printed render times do not share the cores")
     g.add_argument("-o", "--output", required=True, metavar="DIR", help="folder for index.html and the PNGs")
     g.set_defaults(func=cmd_gallery)
 
@@ -451,3 +494,5 @@ if __name__ == "__main__":
     if sys.argv[1:] == ["--write-scenes"]:
         write_scenes()
         print(f"wrote {len(SCENES)} scenes to {GALLERY}")
+    elif sys.argv[1:] == ["--write-vectors"]:
+        write_vectors()

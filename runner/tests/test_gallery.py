@@ -93,3 +93,28 @@ def test_lecture_normal_is_visible(tmp_path):
                                   ["Big Sphere with Dimples"], 120.0)
     c = rows[0].cells[1]
     assert c.impl == "student" and c.differing > 24 * 24 // 10 and not c.tolerant
+
+
+def test_gallery_vectors_grade_by_scene(tmp_path):
+    """Rubric items by scene (gallery/rubric.toml) over gallery/vectors, the image diff in the feedback."""
+    from cgspec.cli import main
+    from cgspec.validate import validate_files
+    vectors = gallery.GALLERY / "vectors" / "scenes.json"
+    problems, n = validate_files([vectors])
+    assert problems == [] and n >= 30
+    rubric = (gallery.GALLERY / "rubric.toml").read_text()
+    ids = [c["id"] for c in json.loads(vectors.read_text())["cases"]]
+    assert all(f'ids = ["{i}"]' in rubric for i in ids)
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    out = tmp_path / "gs.json"
+    rc = main(["grade", str(sub), "--no-sandbox", "--timeout", "60", "--impl", student("swap-bu-bv"),
+               "--cases", str(vectors), "--rubric", str(gallery.GALLERY / "rubric.toml"),
+               "--format", "gradescope", "--output", str(out), "--quiet"])
+    assert rc == 0
+    tests = json.loads(out.read_text())["tests"]
+    assert len(tests) == len(ids)
+    failed = {t["name"]: t for t in tests if t["score"] < t["max_score"]}
+    assert "Big Sphere with Squares" in failed and "Stripes and Checks" not in failed   # no bump, no bug
+    assert re.search(r"\d+ of 256 pixels differ by more than 1 .* worst at column \d+, row \d+",
+                     failed["Big Sphere with Squares"]["output"])
