@@ -159,21 +159,20 @@ class ImageDiff:
 
 def image_difference(want: dict[str, Any], got: dict[str, Any], bound: int = 0) -> ImageDiff:
     """Per-pixel comparison of two images whose width, height and channels agree."""
+    import numpy as np
     w, ch = want["width"], want["channels"]
-    a, b = want["pixels"], got["pixels"]
-    differing = beyond = worst_delta = 0
+    if not ch or not want["pixels"]:
+        return ImageDiff(0, 0, None, 0, 0)
+    a = np.asarray(want["pixels"], dtype=np.int64).reshape(-1, ch)
+    b = np.asarray(got["pixels"], dtype=np.int64).reshape(-1, ch)
+    delta = np.abs(a - b).max(axis=1)                 # the largest channel difference of each pixel
+    worst_delta = int(delta.max())
     worst = None
-    for i in range(0, len(a), ch):
-        delta = max(abs(a[i + k] - b[i + k]) for k in range(ch))
-        if delta:
-            differing += 1
-            if delta > bound:
-                beyond += 1
-            if delta > worst_delta:
-                worst_delta = delta
-                p = i // ch
-                worst = (p % w, p // w, list(a[i:i + ch]), list(b[i:i + ch]))
-    return ImageDiff(differing, beyond, worst, worst_delta, len(a) // ch if ch else 0)
+    if worst_delta:
+        p = int(np.argmax(delta))                     # the first pixel with the largest difference
+        worst = (p % w, p // w, [int(x) for x in a[p]], [int(x) for x in b[p]])
+    return ImageDiff(int(np.count_nonzero(delta)), int(np.count_nonzero(delta > bound)), worst, worst_delta,
+                     len(delta))
 
 
 def image_diffs(want: Any, got: Any, comparator: str, path: str) -> list[Diff]:

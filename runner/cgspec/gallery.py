@@ -304,7 +304,7 @@ def render_with(impl: Implementation, scenes: list[dict[str, Any]], timeout: flo
 
 def png(image: dict[str, Any]) -> bytes:
     from PIL import Image
-    im = Image.frombytes("RGB", (image["width"], image["height"]), bytes(image["pixels"]))
+    im = Image.frombytes("RGB", (image["width"], image["height"]), bytes(bytearray(image["pixels"])))
     buf = io.BytesIO()
     im.save(buf, format="PNG", optimize=True)
     return buf.getvalue()
@@ -312,17 +312,15 @@ def png(image: dict[str, Any]) -> bytes:
 
 def heatmap(want: dict[str, Any], got: dict[str, Any]) -> dict[str, Any]:
     """Black where equal; dark red for a difference of 1, through red and yellow to white at >= 128."""
-    a, b = want["pixels"], got["pixels"]
-    px: list[int] = []
-    for i in range(0, len(a), 3):
-        d = max(abs(a[i] - b[i]), abs(a[i + 1] - b[i + 1]), abs(a[i + 2] - b[i + 2]))
-        if d == 0:
-            px += [0, 0, 0]
-        else:
-            t = min(d, 128) / 128.0
-            px += [min(255, 110 + int(145 * t * 2)), max(0, min(255, int(255 * (2 * t - 0.5)))),
-                   max(0, int(255 * (2 * t - 1.0)))]
-    return dict(want, pixels=px)
+    import numpy as np
+    a = np.asarray(want["pixels"], dtype=np.int64).reshape(-1, 3)
+    b = np.asarray(got["pixels"], dtype=np.int64).reshape(-1, 3)
+    t = np.minimum(np.abs(a - b).max(axis=1), 128) / 128.0
+    rgb = np.stack([np.minimum(255, 110 + (290 * t).astype(np.int64)),
+                    np.clip((255 * (2 * t - 0.5)).astype(np.int64), 0, 255),
+                    np.clip((255 * (2 * t - 1.0)).astype(np.int64), 0, 255)], axis=1)
+    rgb[t == 0] = 0
+    return dict(want, pixels=rgb.reshape(-1).tolist())
 
 
 @dataclass
