@@ -32,6 +32,7 @@ constexpr bump::Pattern kPatterns[] = {
     bump::Pattern::DotsAndDimples};
 constexpr TextureKind kKinds[] = {TextureKind::Stripes, TextureKind::Checks, TextureKind::Tile,
                                   TextureKind::Stretch, TextureKind::Sphere, TextureKind::Triangle};
+constexpr bump::Edge kEdges[] = {bump::Edge::Clamp, bump::Edge::Wrap};
 constexpr TextureMode kModes[] = {TextureMode::Lecture, TextureMode::Periodic};
 constexpr SphereVariant kVariants[] = {SphereVariant::Lecture, SphereVariant::Atan2};
 
@@ -88,8 +89,18 @@ SceneObject scene_object(const json &v, const std::string &what) {
     if (const json *off = optional_key(o, "offset")) out.offset = as_vector3(*off, what + ".offset");
     if (const json *e = optional_key(o, "extent")) out.extent = as_window(*e, what + ".extent");
     out.color = as_vec3(arg(o, "color"), what + ".color");
-    if (const json *b = optional_key(o, "bump"))
-        out.pattern = pick(arg(object(*b, what + ".bump"), "pattern"), what + ".bump.pattern", kPatterns);
+    if (const json *b = optional_key(o, "bump")) {
+        object(*b, what + ".bump");
+        if (b->contains("pattern")) {
+            out.pattern = pick((*b)["pattern"], what + ".bump.pattern", kPatterns);
+        } else {
+            BumpImage bi;
+            bi.image = as_image(arg(*b, "image"), what + ".bump.image");
+            bi.scale = as_number(arg(*b, "scale"), what + ".bump.scale");
+            bi.edge = pick(arg(*b, "edge"), what + ".bump.edge", kEdges);
+            out.bump_image = bi;
+        }
+    }
     if (const json *t = optional_key(o, "texture")) out.texture = texture_of(*t, what + ".texture");
     return out;
 }

@@ -455,6 +455,10 @@ ImageGradient image_gradient(const Image &image, int64_t u, int64_t v, double sc
     if (v < INT32_MIN || v > INT32_MAX) throw out_of_range("v is outside int32");
     if (image.width == 0 || image.height == 0)
         throw degenerate("an empty image has no height to sample");
+    return sample_gradient(image, u, v, scale, edge);
+}
+
+ImageGradient sample_gradient(const Image &image, int64_t u, int64_t v, double scale, Edge edge) {
     const int64_t w = image.width, h = image.height, ch = image.channels;
     const int64_t big_g = ch * image.maxval;  // the gray value of white
     auto edge_index = [edge](int64_t i, int64_t size) -> int64_t {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "cgref/errors.h"
 
@@ -132,6 +133,12 @@ void check_scene(const Scene &s) {
         require_finite(o.offset, name + ".offset");
         if (o.extent) check_window(*o.extent, name + ".extent", false);
         require_finite(o.color, name + ".color");
+        if (o.bump_image) {
+            check_image(o.bump_image->image);
+            if (o.bump_image->image.width == 0 || o.bump_image->image.height == 0)
+                throw invalid(name + ".bump.image is empty");
+            if (!std::isfinite(o.bump_image->scale)) throw invalid(name + ".bump.scale must be finite");
+        }
         if (o.texture) check_texture(*o.texture, o.surface, name + ".texture");
     }
     // The parameter ranges (spec/bump.md#frame-params), by the frame's own checks.
@@ -183,10 +190,19 @@ Pixel render_pixel(const Scene &s, const Steps &steps, int64_t col, int64_t row)
     if (best == nullptr)
         return {quantise(s.background[0]), quantise(s.background[1]), quantise(s.background[2])};
     Vec3 normal = *best_f.n;
+    std::optional<std::pair<double, double>> g;
     if (best->pattern) {
         bump::Bump p = bump::pattern(*best->pattern, *best_f.uu, *best_f.vv);
+        g = {p.bu, p.bv};
+    } else if (best->bump_image) {
+        const BumpImage &bi = *best->bump_image;
+        bump::ImageGradient ig = bump::sample_gradient(bi.image, floor_int32(*best_f.uu),
+                                                       floor_int32(*best_f.vv), bi.scale, bi.edge);
+        g = {ig.bu, ig.bv};
+    }
+    if (g) {
         try {
-            normal = bump::apply(*best_f.n, *best_f.du, *best_f.dv, p.bu, p.bv);
+            normal = bump::apply(*best_f.n, *best_f.du, *best_f.dv, g->first, g->second);
         } catch (const CgError &e) {
             if (e.code != "degenerate") throw;  // the sphere's poles keep the unperturbed normal
         }

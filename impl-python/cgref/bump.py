@@ -480,6 +480,12 @@ def image_gradient(image: Image, u: int, v: int, scale: float, edge: str) -> Ima
             raise out_of_range(f"{name} is outside int32")
     if image.width == 0 or image.height == 0:
         raise degenerate("an empty image has no height to sample")
+    return sample_gradient(image, u, v, scale, edge)
+
+
+def sample_gradient(image: Image, u: int, v: int, scale: float, edge: str) -> ImageGradient:
+    """image_gradient after its checks, for a caller that validated the image, scale and edge
+    once and passes int32 u, v (spec/render.md#pixel)."""
     w, h, ch = image.width, image.height, image.channels
     big_g = ch * image.maxval                 # the gray value of white
 

@@ -38,6 +38,15 @@ class Texture:
 
 
 @dataclass(frozen=True)
+class BumpImage:
+    """A gray image as a height map (spec/bump.md#image-gradient), sampled at the frame's
+    floor(uu), floor(vv)."""
+    image: Texels
+    scale: float
+    edge: str
+
+
+@dataclass(frozen=True)
 class SceneObject:
     surface: str
     color: Vec3
@@ -46,6 +55,7 @@ class SceneObject:
     extent: Optional[Window] = None
     pattern: Optional[str] = None
     texture: Optional[Texture] = None
+    bump_image: Optional[BumpImage] = None
 
 
 @dataclass(frozen=True)
@@ -150,6 +160,13 @@ def check_scene(s: Scene) -> None:
         _finite(o.color, f"{name}.color")
         if o.pattern is not None and o.pattern not in bump.PATTERNS:
             raise invalid(f"{name}.bump.pattern is unknown")
+        if o.bump_image is not None:
+            texture.check_image(o.bump_image.image)
+            if o.bump_image.image.width == 0 or o.bump_image.image.height == 0:
+                raise invalid(f"{name}.bump.image is empty")
+            _finite((o.bump_image.scale,), f"{name}.bump.scale")
+            if o.bump_image.edge not in bump.EDGES:
+                raise invalid(f"{name}.bump.edge must be clamp or wrap")
         if o.texture is not None:
             _check_texture(o.texture, o.surface, f"{name}.texture")
     for o in s.objects:
@@ -223,10 +240,15 @@ def render_pixel(s: Scene, steps: tuple[float, float], col: int, row: int) -> tu
         return (quantise(s.background[0]), quantise(s.background[1]), quantise(s.background[2]))
     o, f, tri, _ = best
     normal = f.n
+    g = None
     if o.pattern is not None:
-        p = bump.pattern(o.pattern, f.uu, f.vv)
+        g = bump.pattern(o.pattern, f.uu, f.vv)
+    elif o.bump_image is not None:
+        bi = o.bump_image
+        g = bump.sample_gradient(bi.image, texture.floor_int32(f.uu), texture.floor_int32(f.vv), bi.scale, bi.edge)
+    if g is not None:
         try:
-            normal = bump.apply(f.n, f.du, f.dv, p.bu, p.bv)
+            normal = bump.apply(f.n, f.du, f.dv, g.bu, g.bv)
         except CgError as err:
             if err.code != "degenerate":      # the sphere's poles: keep the unperturbed normal
                 raise

@@ -128,6 +128,10 @@ SCENES.append(("Plane with Spheres (light from lower right)", "Image as a Bump M
                _scene(PLANE_SIZE, PLANE_VIEW, [_obj("plane", "spheres")], LIGHT_LOWER_RIGHT)))
 SCENES.append(("Big Sphere with Dimples (light from lower right)", "Image as a Bump Map: sensitive to the light direction",
                "Big Sphere with Dimples lit from (1, -1, 1)", _curved("sphere", "dimples", LIGHT_LOWER_RIGHT)))
+SCENES.append(("Bump Map from an Image", "Image as a Bump Map, Bump Map from an Image",
+               "the synthetic portrait as a height map (lighter raised, scale 6, wrapped) on the plane, in place of "
+               "the slide's photograph", _scene(PLANE_SIZE, PLANE_VIEW, [_obj("plane", bump={
+                   "image": PORTRAIT, "scale": 6.0, "edge": "wrap"})])))
 SCENES.append(("Stripes and Checks", "Stripes and Checks", "two planes side by side: periodic stripes, periodic checks",
                _panels([{"kind": "stripes", "mode": "periodic"}, {"kind": "checks", "mode": "periodic"}])))
 SCENES.append(("Stripes, Checks, Image", "Stripes, Checks, Image", "three planes: stripes, checks, the test card tiled",
@@ -158,7 +162,6 @@ SCENES.append(("More Textured Spheres", "More Textured Spheres", "the test card 
 
 NOT_REPRODUCED = [
     ("Student Images", "students' own pictures: no scene to reproduce"),
-    ("Bump Map from an Image", "a photograph used as a height map (Victor Ortenberg); render.scene has no image bump"),
     ("Mandrill Sphere", "a photograph of a mandrill, not in the repository"),
     ("Tova Sphere", "a photograph, not in the repository"),
 ]

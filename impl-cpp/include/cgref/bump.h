@@ -161,4 +161,8 @@ struct ImageGradient {
 // u, v are the int64 values the wire decoded; the op checks the int32 range.
 ImageGradient image_gradient(const Image &image, int64_t u, int64_t v, double scale, Edge edge);
 
+// image_gradient after its checks, for a caller that validated the image, scale and edge
+// once and passes int32 u, v (spec/render.md#pixel).
+ImageGradient sample_gradient(const Image &image, int64_t u, int64_t v, double scale, Edge edge);
+
 }  // namespace cgref::bump

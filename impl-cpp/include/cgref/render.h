@@ -35,6 +35,13 @@ struct Texture {
     Point2 ta{0, 0}, tb{0, 0}, tc{0, 0};                 // and their texture coordinates
 };
 
+// A gray image as a height map (spec/bump.md#image-gradient) at floor(uu), floor(vv).
+struct BumpImage {
+    Image image;
+    double scale = 0.0;
+    bump::Edge edge = bump::Edge::Wrap;
+};
+
 struct SceneObject {
     bump::Surface surface = bump::Surface::Plane;
     bump::FrameParams params;
@@ -43,6 +50,7 @@ struct SceneObject {
     Colour color{0.0, 0.0, 0.0};
     std::optional<bump::Pattern> pattern;
     std::optional<Texture> texture;
+    std::optional<BumpImage> bump_image;
 };
 
 struct Scene {

@@ -59,9 +59,12 @@ def _scene_object(v: Any, what: str) -> render.SceneObject:
         offset=render.ORIGIN if offset is None else as_vector(offset, 3, f"{what}.offset"),
         extent=None if extent is None else as_window(extent, f"{what}.extent"),
         color=as_vector(arg(o, "color"), 3, f"{what}.color"),
-        pattern=None if b is None else as_enum(arg(_object(b, f"{what}.bump"), "pattern"),
-                                              bump.PATTERNS, f"{what}.bump.pattern"),
-        texture=None if t is None else _texture(t, f"{what}.texture"))
+        pattern=None if b is None or "pattern" not in _object(b, f"{what}.bump") else as_enum(
+            b["pattern"], bump.PATTERNS, f"{what}.bump.pattern"),
+        texture=None if t is None else _texture(t, f"{what}.texture"),
+        bump_image=None if b is None or "pattern" in b else render.BumpImage(
+            as_image(arg(b, "image"), f"{what}.bump.image"), as_number(arg(b, "scale"), f"{what}.bump.scale"),
+            as_enum(arg(b, "edge"), bump.EDGES, f"{what}.bump.edge")))
 
 
 def scene_arg(a: dict[str, Any]) -> render.Scene:

@@ -837,6 +837,12 @@ pub fn image_gradient(
     if image.width == 0 || image.height == 0 {
         return Err(CgError::degenerate("an empty image has no height to sample"));
     }
+    Ok(sample_gradient(image, u, v, scale, edge))
+}
+
+/// [`image_gradient`] after its checks, for a caller that validated the image, scale and
+/// edge once and passes int32 u, v (spec/render.md#pixel).
+pub fn sample_gradient(image: &Image, u: i64, v: i64, scale: f64, edge: Edge) -> ImageGradient {
     let (w, h, ch) = (image.width, image.height, image.channels);
     // G, the gray value of white.
     let big_g = ch * image.maxval;
@@ -853,7 +859,7 @@ pub fn image_gradient(
     let b = (gray(u, v) as f64 / big_g as f64) * scale;
     let bu = (d_u as f64 / (2 * big_g) as f64) * scale;
     let bv = (d_v as f64 / (2 * big_g) as f64) * scale;
-    Ok(ImageGradient { b, bu, bv })
+    ImageGradient { b, bu, bv }
 }
 
 #[cfg(test)]

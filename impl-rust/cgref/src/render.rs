@@ -4,7 +4,7 @@
 //! [`crate::bump`], [`crate::texture`] and [`crate::uv`]; this module adds the light
 //! model, the pixel grid and the nearest-hit rule.
 
-use crate::bump::{self, FrameParams, Param, Pattern, Surface};
+use crate::bump::{self, Edge, FrameParams, Param, Pattern, Surface};
 use crate::clip::{Point2, Window};
 use crate::errors::{CgError, ErrorCode, Result};
 use crate::image::Image;
@@ -71,6 +71,14 @@ pub struct Texture {
     pub coords: [Point2; 3],
 }
 
+/// A gray image as a height map (spec/bump.md#image-gradient) at floor(uu), floor(vv).
+#[derive(Clone, Debug, PartialEq)]
+pub struct BumpImage {
+    pub image: Image,
+    pub scale: f64,
+    pub edge: Edge,
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct SceneObject {
     pub surface: Surface,
@@ -80,6 +88,7 @@ pub struct SceneObject {
     pub color: Colour,
     pub pattern: Option<Pattern>,
     pub texture: Option<Texture>,
+    pub bump_image: Option<BumpImage>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -205,6 +214,13 @@ pub fn check_scene(s: &Scene) -> Result<()> {
             check_window(e, &format!("{name}.extent"), false)?;
         }
         require_finite(&o.color, &format!("{name}.color"))?;
+        if let Some(bi) = &o.bump_image {
+            texture::check_image(&bi.image)?;
+            if bi.image.width == 0 || bi.image.height == 0 {
+                return Err(CgError::invalid(format!("{name}.bump.image is empty")));
+            }
+            require_finite(&[bi.scale], &format!("{name}.bump.scale"))?;
+        }
         if let Some(t) = &o.texture {
             check_texture(t, o.surface, &format!("{name}.texture"))?;
         }
@@ -290,9 +306,18 @@ pub fn render_pixel(s: &Scene, steps: (f64, f64), col: i64, row: i64) -> Result<
         return Ok(s.background.map(quantise));
     };
     let mut normal = f.n;
-    if let Some(p) = o.pattern {
+    let gradient = if let Some(p) = o.pattern {
         let b = bump::pattern(p, f.uu, f.vv)?;
-        match bump::apply(f.n, f.du, f.dv, b.bu, b.bv) {
+        Some((b.bu, b.bv))
+    } else if let Some(bi) = &o.bump_image {
+        let (u, v) = (texture::floor_int32(f.uu)?, texture::floor_int32(f.vv)?);
+        let g = bump::sample_gradient(&bi.image, i64::from(u), i64::from(v), bi.scale, bi.edge);
+        Some((g.bu, g.bv))
+    } else {
+        None
+    };
+    if let Some((bu, bv)) = gradient {
+        match bump::apply(f.n, f.du, f.dv, bu, bv) {
             Ok(n) => normal = n,
             Err(e) if e.code == ErrorCode::Degenerate => {} // the sphere's poles: unperturbed
             Err(e) => return Err(e),

@@ -143,11 +143,19 @@ def _object(v: Any, i: int) -> dict:
     extent = None if extent is None else _window(extent, f"{what}.extent", strict=False)
     color = _vec(_get(v, "color"), 3, f"{what}.color")
     b = v.get("bump")
-    pattern = None
+    pattern = bump_image = None
     if b is not None:
-        if not isinstance(b, dict) or b.get("pattern") not in PATTERNS:
+        if not isinstance(b, dict):
             raise _inv(f"{what}.bump")
-        pattern = b["pattern"]
+        if "pattern" in b:
+            if b["pattern"] not in PATTERNS:
+                raise _inv(f"{what}.bump.pattern")
+            pattern = b["pattern"]
+        else:
+            bump_image = {"image": _image(_get(b, "image"), f"{what}.bump.image"),
+                          "scale": _num(_get(b, "scale"), f"{what}.bump.scale"), "edge": _get(b, "edge")}
+            if bump_image["edge"] not in ("clamp", "wrap"):
+                raise _inv(f"{what}.bump.edge")
     t = v.get("texture")
     tex = None
     if t is not None:
@@ -175,7 +183,7 @@ def _object(v: Any, i: int) -> dict:
         if kind == "sphere" and surface != "sphere":
             raise _inv("the sphere mapping needs a sphere")
     return {"surface": surface, "params": params, "offset": offset, "extent": extent,
-            "color": color, "pattern": pattern, "texture": tex}
+            "color": color, "pattern": pattern, "texture": tex, "bump_image": bump_image}
 
 
 def parse_scene(s: Any) -> dict:
@@ -257,8 +265,14 @@ def render_pixel(sc: dict, col: int, row: int) -> list[int]:
         return [quantise(c) for c in sc["background"]]
     o, f, tri, _ = best
     normal = f["n"]
+    p = None
     if o["pattern"] is not None:
         p = ob.pattern(o["pattern"], f["uu"], f["vv"])
+    elif o["bump_image"] is not None:
+        bi = o["bump_image"]
+        p = ob.image_gradient(bi["image"], ot.cast_floor_int32(f["uu"]), ot.cast_floor_int32(f["vv"]),
+                              bi["scale"], bi["edge"])
+    if p is not None:
         try:
             normal = ob.apply(f["n"], f["du"], f["dv"], p["bu"], p["bv"])
         except SpecError as e:

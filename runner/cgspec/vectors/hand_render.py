@@ -153,5 +153,17 @@ SCENE = [
           scene_doc(1, 1, view(0, 0, 1, 1), [dict(PLANE_WHITE, texture={
               "kind": "tile", "mode": "periodic", "image": {"width": 0, "height": 0, "channels": 3, "maxval": 255, "pixels": []}})]),
           error="invalid_argument"),
+    scene("bump-image-empty", "an image used as a height map must not be empty.", ["errors"],
+          scene_doc(1, 1, view(0, 0, 1, 1), [dict(PLANE_WHITE, bump={
+              "image": {"width": 0, "height": 0, "channels": 1, "maxval": 255, "pixels": []}, "scale": 1.0, "edge": "wrap"})]),
+          error="invalid_argument"),
+    scene("bump-image-bad-edge", "the height map's edge rule must be clamp or wrap.", ["errors"],
+          scene_doc(1, 1, view(0, 0, 1, 1), [dict(PLANE_WHITE, bump={"image": TEX2, "scale": 1.0, "edge": "mirror"})]),
+          error="invalid_argument"),
+    scene("bump-image-flat", "A 1 x 1 height map: every central difference is g - g = 0, so bu = bv = 0 "
+          "(times the scale) and the normal stays +z: the colour (1, 0.5, 0) quantised, (255, 128, 0).", ["texture"],
+          scene_doc(1, 1, view(0, 0, 1, 1), [{"surface": "plane", "color": ORANGE,
+                                             "bump": {"image": TEX2, "scale": 5.0, "edge": "clamp"}}]),
+          expect=image(1, 1, [255, 128, 0])),
     scene("not-an-object", "scene must be an object.", ["errors"], [1, 2, 3], error="invalid_argument"),
 ]

@@ -36,6 +36,7 @@ NOTES_SCENE = {
     "light-direction": "The same scene under another light: the bump map is sensitive to the light's direction.",
     "libm": "The big sphere's frame (atan, acos) or the sphere mapping: the image is libm-robust (spec/render.md#exactness).",
     "sphere-on-plane": "A big sphere in front of a plane: the nearest hit wins, the rim goes to the sphere.",
+    "image-bump": "A gray image as a height map instead of a pattern (bump.image_gradient at floor(uu), floor(vv)).",
 }
 
 SEED = 1212
@@ -131,6 +132,12 @@ def scene_specs() -> list[tuple[str, str, list[str], dict[str, Any]]]:
                   scene_doc(8, CURVED_VIEW, [obj("plane", texture={
                       "kind": "triangle", "image": img, "a": [-250.0, -250.0, 0.0], "b": [250.0, -250.0, 0.0],
                       "c": [0.0, 250.0, 0.0], "ta": [0.0, 0.0], "tb": [1.0, 0.0], "tc": [0.5, 1.0]})])))
+    specs.append(("plane-image-bump", "The test picture as a height map on the plane (bump.image_gradient at "
+                  "floor(uu), floor(vv), scale 8, wrap): lighter is raised.", ["pattern", "image-bump"],
+                  scene_doc(8, window(0.5, 0.5, 8.5, 8.5), [obj("plane", bump={"image": img, "scale": 8.0, "edge": "wrap"})])))
+    specs.append(("sphere-image-bump", "The test picture as a height map on the big sphere, clamped at the edges.",
+                  ["pattern", "image-bump", "libm"],
+                  scene_doc(8, CURVED_VIEW, [obj("sphere", bump={"image": img, "scale": 40.0, "edge": "clamp"})])))
     for variant in ("atan2", "lecture"):
         specs.append((f"sphere-texture-{variant}", f"The image on the big sphere by uv.sphere ({variant}); the view is "
                       "shifted by 3 so that no pixel lies on the meridian x = 0, where the even-width image's column "

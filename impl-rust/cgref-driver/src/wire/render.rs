@@ -4,10 +4,10 @@
 
 use super::codec::{arg, as_enum, as_image, as_int, as_number, as_vector, as_window, number, vec3};
 use super::OpTable;
-use cgref::bump::{FrameParams, Pattern, Surface};
+use cgref::bump::{Edge, FrameParams, Pattern, Surface};
 use cgref::clip::{Point2, Window};
 use cgref::image::Image;
-use cgref::render::{self, Scene, SceneObject, Texture, TextureKind};
+use cgref::render::{self, BumpImage, Scene, SceneObject, Texture, TextureKind};
 use cgref::texture::Mode;
 use cgref::uv::SphereVariant;
 use cgref::vec3::Vec3;
@@ -127,21 +127,24 @@ fn scene_object(v: &Value, what: &str) -> Result<SceneObject> {
     let extent =
         optional(o, "extent").map(|e| as_window(e, &format!("{what}.extent"))).transpose()?;
     let color = as_vector::<3>(arg(v, "color")?, &format!("{what}.color"))?;
-    let pattern = match optional(o, "bump") {
-        Some(b) => {
-            object(b, &format!("{what}.bump"))?;
+    let (mut pattern, mut bump_image) = (None, None);
+    if let Some(b) = optional(o, "bump") {
+        let bo = object(b, &format!("{what}.bump"))?;
+        if let Some(p) = bo.get("pattern") {
             let names = Pattern::ALL.map(Pattern::as_str);
-            Some(Pattern::from_name(pick(
-                arg(b, "pattern")?,
-                &names,
-                &format!("{what}.bump.pattern"),
-            )?)?)
+            pattern = Some(Pattern::from_name(pick(p, &names, &format!("{what}.bump.pattern"))?)?);
+        } else {
+            let image = as_image(arg(b, "image")?, &format!("{what}.bump.image"))?;
+            let scale = as_number(arg(b, "scale")?, &format!("{what}.bump.scale"))?;
+            let names = Edge::ALL.map(Edge::as_str);
+            let edge =
+                Edge::from_name(pick(arg(b, "edge")?, &names, &format!("{what}.bump.edge"))?)?;
+            bump_image = Some(BumpImage { image, scale, edge });
         }
-        None => None,
-    };
+    }
     let texture =
         optional(o, "texture").map(|t| texture_of(t, &format!("{what}.texture"))).transpose()?;
-    Ok(SceneObject { surface, params, offset, extent, color, pattern, texture })
+    Ok(SceneObject { surface, params, offset, extent, color, pattern, texture, bump_image })
 }
 
 fn scene_arg(v: &Value) -> Result<Scene> {
