@@ -5,7 +5,9 @@ the worst difference (spec/render.md#gallery, #exactness).
 
 The scene files are written by `python -m cgspec.gallery --write-scenes` from SCENES below
 (one per lecture picture, named after its caption); the test card and portrait in
-gallery/images/ are synthetic P6 pictures made here too.
+gallery/images/ are synthetic P6 pictures made here too. `--write-vectors` writes
+gallery/vectors (every scene at 16 x 16, expected images from cgspec.oracle.render) and
+gallery/rubric.toml (one rubric item per scene) for `cgspec grade`.
 """
 
 from __future__ import annotations
@@ -242,6 +244,7 @@ def write_vectors(folder: Path = GALLERY, size: int = VECTOR_SIZE) -> list[str]:
         cases.append({"id": f"gallery/{slug(doc['caption'])}", "description": f"{doc['caption']} at {size} x {size}: "
                       f"{doc.get('notes', '')}", "flags": ["gallery"], "provenance": "oracle", "oracle": oracle.ORACLE,
                       "args": {"scene": scene}, "expect": image})
+    # write_case_file writes under cases/; the gallery's vectors live beside the scenes instead
     path = write_case_file("../gallery/vectors/scenes.json", "render.scene", "spec/render.md#gallery",
                            {"gallery": "A lecture picture (gallery/) at a small size, for grading by scene."}, cases)
     items = "".join(f'\n[[items]]\nop = "render.scene"\nids = ["{c["id"]}"]\nname = "{c["description"].split(" at ")[0]}"\n'
@@ -251,7 +254,7 @@ def write_vectors(folder: Path = GALLERY, size: int = VECTOR_SIZE) -> list[str]:
         '#   cgspec grade SUBMISSION --impl student=CMD --cases gallery/vectors --rubric gallery/rubric.toml\n'
         'title = "The lecture\'s pictures"\nlevel = "tolerant"\n\n[defaults]\npoints = 1\nshow = "diff"\n' + items,
         encoding="utf-8")
-    print(f"{path}: {len(cases)} scenes; not libm-robust at {size} x {size}, left out: {left_out or 'none'}")
+    print(f"{path.resolve()}: {len(cases)} scenes; not libm-robust at {size} x {size}, left out: {left_out or 'none'}")
     return left_out
 
 
