@@ -244,9 +244,14 @@ def write_vectors(folder: Path = GALLERY, size: int = VECTOR_SIZE) -> list[str]:
         cases.append({"id": f"gallery/{slug(doc['caption'])}", "description": f"{doc['caption']} at {size} x {size}: "
                       f"{doc.get('notes', '')}", "flags": ["gallery"], "provenance": "oracle", "oracle": oracle.ORACLE,
                       "args": {"scene": scene}, "expect": image})
-    # write_case_file writes under cases/; the gallery's vectors live beside the scenes instead
+    # write_case_file writes under cases/ (and checks ids and flags); the gallery's vectors
+    # live beside the scenes instead, one case per line: the images inside make them large
     path = write_case_file("../gallery/vectors/scenes.json", "render.scene", "spec/render.md#gallery",
                            {"gallery": "A lecture picture (gallery/) at a small size, for grading by scene."}, cases)
+    doc = json.loads(path.read_text(encoding="utf-8"))
+    head = json.dumps({k: doc[k] for k in ("op", "spec", "notes")}, ensure_ascii=False)[:-1]
+    lines = ",\n".join(json.dumps(c, ensure_ascii=False, separators=(",", ":")) for c in doc["cases"])
+    path.write_text(f'{head}, "cases": [\n{lines}\n]}}\n', encoding="utf-8")
     items = "".join(f'\n[[items]]\nop = "render.scene"\nids = ["{c["id"]}"]\nname = "{c["description"].split(" at ")[0]}"\n'
                     for c in cases)
     (folder / "rubric.toml").write_text(
