@@ -67,7 +67,7 @@ build-rust: apt-deps ## cargo build --release of impl-rust
 	$(CARGO) build --release --quiet --manifest-path $(RUST_MANIFEST)
 
 # --- tests ----------------------------------------------------------------------------
-test: test-python test-cpp test-rust validate vectors-check test-runner conformance test-fma test-properties fuzz-ci test-grade test-report grade-attacks ## what CI runs: every test below, installing what is missing
+test: test-python test-cpp test-rust validate vectors-check test-runner conformance test-fma test-properties fuzz-ci test-grade test-report grade-attacks test-gallery test-report-drawings ## what CI runs: every test below, installing what is missing
 
 test-python: venv ## pytest of impl-python (unit tests and every vector in-process)
 	$(PY) -m pytest -q impl-python/tests
@@ -168,7 +168,7 @@ fuzz-ppm-seeds: venv ## the fuzz seed corpus (every input of cases/ppm/decode.js
 
 fuzz-ppm-cpp: fuzz-ppm-deps fuzz-ppm-seeds ## the C++ libFuzzer target (ASan + UBSan)
 	clang++ $(FUZZ_CXXFLAGS) -Iimpl-cpp/include -Iimpl-cpp/driver impl-cpp/fuzz/fuzz_ppm.cpp \
-	  impl-cpp/src/ppm.cpp impl-cpp/driver/wire_ppm.cpp -o $(FUZZ_DIR)/fuzz_ppm
+	  impl-cpp/src/ppm.cpp impl-cpp/src/texture.cpp impl-cpp/src/numerics.cpp impl-cpp/driver/wire_ppm.cpp -o $(FUZZ_DIR)/fuzz_ppm
 	$(FUZZ_DIR)/fuzz_ppm $(FUZZ_FLAGS) -artifact_prefix=$(FUZZ_DIR)/artifacts_cpp/ \
 	  $(FUZZ_DIR)/corpus_ppm_cpp $(FUZZ_DIR)/seeds_ppm 2>&1 | tee $(FUZZ_DIR)/fuzz_ppm_cpp.log | grep -v '^#[0-9]*.*\(REDUCE\|NEW\)'
 
@@ -248,3 +248,35 @@ bench: venv build ## speed of run and fuzz as ratios to baselines measured in th
 	$(PY) -m cgspec.bench $(if $(BENCH_BEFORE),--before $(BENCH_BEFORE))
 
 bench-fuzz: bench ## the old name of make bench
+
+# --- rendering the lecture's pictures (spec/render.md) ---------------------------
+# `make gallery`: every gallery/ scene at full size with the three references, one after
+# another; the page and PNGs in build/gallery and each one's render time as a ratio to the
+# reference's in the same run (the Python reference takes several minutes). `make test-gallery`: a small
+# gallery with a student renderer whose bump gradient is swapped, checked in headless
+# Chromium (the same browser setup as test-report).
+GALLERY_DIR := build/gallery
+.PHONY: gallery test-gallery gallery-scenes gallery-vectors
+
+gallery: venv build ## render every gallery scene with python, cpp and rust; page and times (x the reference)
+	$(CGSPEC) gallery $(IMPLS) --serial -o $(GALLERY_DIR)
+
+gallery-scenes: venv ## rewrite gallery/*.json and gallery/images from cgspec.gallery.SCENES
+	$(PY) -m cgspec.gallery --write-scenes
+
+gallery-vectors: venv ## rewrite gallery/vectors (16 x 16 oracle images, a minute) and gallery/rubric.toml
+	$(PY) -m cgspec.gallery --write-vectors
+
+test-gallery: venv report-deps ## the gallery page in headless Chromium, with a deliberately wrong student
+	@mkdir -p build/gallery-test
+	$(CGSPEC) gallery --impl python --impl 'student=env BUG=swap-bu-bv $(PY) runner/tests/fakes/render_student.py' \
+	  --reference python --size 32 --scene 'Big Sphere with Squares' --scene 'Plane with Horizontal Wave' \
+	  -o build/gallery-test || [ $$? = 1 ]
+	cd $(HTML_TEST) && GALLERY=$(CURDIR)/build/gallery-test/index.html SCREENSHOT=$(CURDIR)/build/gallery-test/page.png \
+	  node --test gallery.test.mjs
+
+# The clip drawings of the report (runner/tests/html/clip_drawing.test.mjs), on test-report's output.
+.PHONY: test-report-drawings
+test-report-drawings: test-report ## the report's drawing of a failing clip case, in headless Chromium
+	cd $(HTML_TEST) && RESULTS=$(CURDIR)/$(REPORT_DIR)/results.json REPORT=$(CURDIR)/$(REPORT_DIR)/report.html \
+	  SCREENSHOT=$(CURDIR)/$(REPORT_DIR)/clip-drawing.png node --test clip_drawing.test.mjs

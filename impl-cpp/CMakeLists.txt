@@ -40,7 +40,8 @@ add_library(cgref STATIC
   src/texture.cpp
   src/uv.cpp
   src/bump.cpp
-  src/ppm.cpp)
+  src/ppm.cpp
+  src/render.cpp)
 target_include_directories(cgref PUBLIC include)
 
 # JSON <-> library types, the op table and the protocol loop.
@@ -51,6 +52,7 @@ add_library(cgref_wire STATIC
   driver/wire_uv.cpp
   driver/wire_bump.cpp
   driver/wire_ppm.cpp
+  driver/wire_render.cpp
   driver/protocol.cpp)
 target_include_directories(cgref_wire PUBLIC driver)
 target_link_libraries(cgref_wire PUBLIC cgref nlohmann_json::nlohmann_json)
@@ -70,6 +72,7 @@ add_executable(cgref-tests
   tests/test_texture.cpp
   tests/test_bump.cpp
   tests/test_ppm.cpp
+  tests/test_render.cpp
   tests/test_wire.cpp
   tests/test_vectors.cpp)
 target_link_libraries(cgref-tests PRIVATE cgref_wire GTest::gtest GTest::gtest_main)

@@ -256,6 +256,8 @@ def build_parser(argv: Optional[list[str]] = None) -> argparse.ArgumentParser:
     if not (argv and argv[0] in CORE_COMMANDS):
         from .grade.commands import add_commands as add_grade_commands
         add_grade_commands(sub)
+        from .gallery import add_command as add_gallery_command
+        add_gallery_command(sub)
     return p
 
 

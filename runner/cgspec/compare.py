@@ -147,6 +147,8 @@ class _Walker:
             ok = all(isinstance(v, int) and not isinstance(v, bool) for v in (want, got)) and got == want
             if not ok:
                 self.diffs.append(Diff(path, want, got, "exact", "integers differ" if isinstance(got, int) else "expected an integer"))
+        elif t == "image" and cmp.startswith("image:"):
+            self.diffs.extend(image_diffs(want, got, cmp, path))
         else:  # bool, string, image, base64, or anything without a finer rule: JSON equality
             self.plain(want, got, path, cmp)
 
@@ -209,6 +211,56 @@ class _Walker:
             self.number(want, got, cmp, path)
         elif type(want) is not type(got) or want != got:
             self.diffs.append(Diff(path, want, got, "exact", "values differ"))
+
+
+@dataclass
+class ImageDiff:
+    """How two images of the same shape differ (spec/render.md#exactness)."""
+    differing: int              # pixels with any sample different
+    beyond: int                 # pixels with a sample more than the bound apart
+    worst: Optional[tuple[int, int, list[int], list[int]]]   # (column, row, want, got) of the largest difference
+    worst_delta: int
+    pixels: int
+
+
+def image_difference(want: dict[str, Any], got: dict[str, Any], bound: int = 0) -> ImageDiff:
+    """Per-pixel comparison of two images whose width, height and channels agree."""
+    import numpy as np
+    w, ch = want["width"], want["channels"]
+    if not ch or not want["pixels"]:
+        return ImageDiff(0, 0, None, 0, 0)
+    a = np.asarray(want["pixels"], dtype=np.int64).reshape(-1, ch)
+    b = np.asarray(got["pixels"], dtype=np.int64).reshape(-1, ch)
+    delta = np.abs(a - b).max(axis=1)                 # the largest channel difference of each pixel
+    worst_delta = int(delta.max())
+    worst = None
+    if worst_delta:
+        p = int(np.argmax(delta))                     # the first pixel with the largest difference
+        worst = (p % w, p // w, [int(x) for x in a[p]], [int(x) for x in b[p]])
+    return ImageDiff(int(np.count_nonzero(delta)), int(np.count_nonzero(delta > bound)), worst, worst_delta,
+                     len(delta))
+
+
+def image_diffs(want: Any, got: Any, comparator: str, path: str) -> list[Diff]:
+    """`image:C:F`: same shape; at most F * pixels pixels with a sample more than C apart."""
+    _, c, f = comparator.split(":")
+    bound, fraction = int(c), float(f)
+    if not isinstance(got, dict) or not isinstance(want, dict):
+        return [Diff(path, want, got, comparator, "expected an image object")]
+    for key in ("width", "height", "channels", "maxval"):
+        if got.get(key) != want.get(key):
+            return [Diff(_fmt(path, key), want.get(key), got.get(key), comparator, "image shapes differ")]
+    px = got.get("pixels")
+    if (not isinstance(px, list) or len(px) != len(want["pixels"])
+            or any(isinstance(s, bool) or not isinstance(s, int) for s in px)):
+        return [Diff(_fmt(path, "pixels"), None, None, comparator, "pixels is not an array of the right number of integers")]
+    d = image_difference(want, got, bound)
+    if d.beyond <= fraction * d.pixels:
+        return []
+    col, row, w_px, g_px = d.worst
+    return [Diff(_fmt(path, "pixels"), w_px, g_px, comparator,
+                 f"{d.beyond} of {d.pixels} pixels differ by more than {bound} (bound {fraction:g} of the pixels), "
+                 f"{d.differing} differ at all; worst at column {col}, row {row}: want {w_px}, got {g_px}")]
 
 
 def compare(want: Any, got: Any, result_node: dict[str, Any], level: str,

@@ -11,12 +11,13 @@ from typing import Any, Callable
 from . import bump as _bump
 from . import clip as _clip
 from . import ppm as _ppm
+from . import render as _render
 from . import texture as _texture
 from . import uv as _uv
 from .codec import encode
 
 OPS: dict[str, Callable[[dict[str, Any]], Any]] = {}
-for _area in (_clip, _bump, _texture, _uv, _ppm):
+for _area in (_clip, _bump, _texture, _uv, _ppm, _render):
     OPS.update(_area.OPS)
 
 

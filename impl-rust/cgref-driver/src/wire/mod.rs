@@ -7,6 +7,7 @@ pub mod bump;
 pub mod clip;
 pub mod codec;
 pub mod ppm;
+pub mod render;
 pub mod texture;
 pub mod uv;
 
@@ -28,6 +29,7 @@ pub fn op_table() -> OpTable {
     texture::register(&mut table);
     uv::register(&mut table);
     ppm::register(&mut table);
+    render::register(&mut table);
     table
 }
 
