@@ -89,8 +89,8 @@ std::string encode_base64(const std::vector<uint8_t> &bytes) {
 void register_ppm_ops(OpTable &ops) {
     ops["ppm.encode"] = [](const json &a) {
         Image img = image(a, "image");
-        std::string f = as_enum(arg(a, "format"), {"P6", "P3"}, "format");
-        return json(encode_base64(ppm::encode_ppm(img, f == "P6" ? ppm::Format::P6 : ppm::Format::P3)));
+        static const ppm::Format kFormats[] = {ppm::Format::P6, ppm::Format::P3};
+        return json(encode_base64(ppm::encode_ppm(img, enumeration(a, "format", kFormats))));
     };
     ops["ppm.decode"] = [](const json &a) {
         const json &v = arg(a, "data");

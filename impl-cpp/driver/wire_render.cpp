@@ -47,9 +47,11 @@ const json *optional_key(const json &o, const char *key) {
     return it == o.end() || it->is_null() ? nullptr : &*it;
 }
 
-Vec3 as_vector3(const json &v, const std::string &what) {
-    std::array<double, 3> c = as_vec3(v, what);
-    return {c[0], c[1], c[2]};
+Vec3 as_vector3(const json &v, const std::string &what) { return as_vec3(v, what); }
+
+Colour as_colour(const json &v, const std::string &what) {
+    Vec3 c = as_vec3(v, what);
+    return {c.x, c.y, c.z};
 }
 
 Texture texture_of(const json &v, const std::string &what) {
@@ -88,7 +90,7 @@ SceneObject scene_object(const json &v, const std::string &what) {
     }
     if (const json *off = optional_key(o, "offset")) out.offset = as_vector3(*off, what + ".offset");
     if (const json *e = optional_key(o, "extent")) out.extent = as_window(*e, what + ".extent");
-    out.color = as_vec3(arg(o, "color"), what + ".color");
+    out.color = as_colour(arg(o, "color"), what + ".color");
     if (const json *b = optional_key(o, "bump")) {
         object(*b, what + ".bump");
         if (b->contains("pattern")) {
@@ -113,7 +115,7 @@ Scene scene_arg(const json &a) {
     out.width = as_int(arg(s, "width"), "scene.width");
     out.height = as_int(arg(s, "height"), "scene.height");
     out.view = as_window(arg(s, "view"), "scene.view");
-    out.background = as_vec3(arg(s, "background"), "scene.background");
+    out.background = as_colour(arg(s, "background"), "scene.background");
     out.ambient = as_number(arg(s, "ambient"), "scene.ambient");
     out.light = as_vector3(arg(s, "light"), "scene.light");
     for (size_t i = 0; i < objects.size(); ++i)
@@ -138,7 +140,7 @@ void register_render_ops(OpTable &ops) {
     ops["render.shade"] = [](const json &a) {
         Vec3 n = as_vector3(arg(a, "n"), "n");
         Vec3 light = as_vector3(arg(a, "light"), "light");
-        Colour color = vec3(a, "color");
+        Colour color = as_colour(arg(a, "color"), "color");
         double ambient = number(a, "ambient");
         Pixel p = shade(n, light, color, ambient);
         return json::array({p[0], p[1], p[2]});

@@ -155,6 +155,8 @@ void append(std::vector<uint8_t> &out, const std::string &text) {
 
 }  // namespace
 
+const char *to_string(Format f) { return f == Format::P6 ? "P6" : "P3"; }
+
 std::vector<uint8_t> encode_ppm(const cgref::Image &img, Format format) {
     cgref::check_image(img);
     if (img.channels != 3) throw cgref::invalid("ppm.encode writes colour images (channels 3)");

@@ -77,6 +77,7 @@ Image decode_ppm(const std::vector<uint8_t> &data);
 // spec/ppm.md#encode: the unique P6 or P3 file of a colour image (an image object as the
 // texture ops take it); invalid_argument for a bad, gray or empty image.
 enum class Format { P6, P3 };
+const char *to_string(Format f);
 std::vector<uint8_t> encode_ppm(const cgref::Image &img, Format format);
 
 }  // namespace cgref::ppm

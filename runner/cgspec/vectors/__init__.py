@@ -10,7 +10,7 @@ from __future__ import annotations
 import importlib
 from pathlib import Path
 
-AREAS = ("clip", "bump", "texture", "uv", "ppm")
+AREAS = ("clip", "bump", "texture", "uv", "ppm", "numbers", "render")
 
 
 def generate(areas: tuple[str, ...] | list[str] = AREAS) -> list[Path]:

@@ -1,18 +1,14 @@
-"""Writes cases/numbers/: the hand vectors of number tokens in arguments (hand_numbers.py)."""
+"""The numbers area's vector files, cases/numbers/: the hand vectors of number tokens in
+arguments (hand_numbers.py), sent to the implementation exactly as written."""
 
 from __future__ import annotations
 
 from ..catalogue import catalogue
-from .common import write_case_file
+from .common import CaseFile, used_notes
 from .hand_numbers import CASE_FILES, NOTES
 
 
-def main() -> None:
-    for relpath, op, cases in CASE_FILES:
-        used = {f for c in cases for f in c.get("flags", [])}
-        path = write_case_file(relpath, op, catalogue().ops[op].spec, {k: v for k, v in NOTES.items() if k in used}, cases)
-        print(f"wrote {path} ({len(cases)} cases)")
-
-
-if __name__ == "__main__":
-    main()
+def case_files() -> list[CaseFile]:
+    """Every numbers file (hand cases only)."""
+    return [CaseFile(relpath, op, catalogue().ops[op].spec, used_notes(NOTES, cases), cases)
+            for relpath, op, cases in CASE_FILES]

@@ -431,7 +431,8 @@ def oracle_cases() -> list[dict[str, Any]]:
 
 def case_files() -> list[CaseFile]:
     """The one ppm file, hand cases first."""
-    return [CaseFile(RELPATH, OP, SPEC, NOTES, list(hand_ppm.ALL) + oracle_cases())]
+    from .ppm_encode import case_file as encode_file
+    return [CaseFile(RELPATH, OP, SPEC, NOTES, list(hand_ppm.ALL) + oracle_cases()), encode_file()]
 
 
 def write_fuzz_seeds(folder: str) -> None:

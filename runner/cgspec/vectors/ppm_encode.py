@@ -1,4 +1,4 @@
-"""Generate cases/ppm/encode.json: `python -m cgspec.vectors.ppm_encode`.
+"""cases/ppm/encode.json, written with the ppm area (`python -m cgspec.vectors ppm`).
 
 Hand cases (hand_ppm_encode.py) first, then oracle cases: random colour images (fixed
 seed) whose expected file is written by this module's own encoder from the rules of
@@ -19,7 +19,7 @@ from typing import Any
 
 from ..oracle import ppm as oracle_ppm
 from . import hand_ppm_encode
-from .common import write_case_file
+from .common import CaseFile
 
 NOTES = {
     "raw": "P6: the three-line header, then the samples as bytes.",
@@ -89,11 +89,7 @@ def oracle_cases() -> list[dict[str, Any]]:
     return out
 
 
-def main() -> None:
-    path = write_case_file("ppm/encode.json", "ppm.encode", "spec/ppm.md#encode", NOTES,
-                           hand_ppm_encode.ALL + oracle_cases())
-    print(path)
-
-
-if __name__ == "__main__":
-    main()
+def case_file() -> CaseFile:
+    """cases/ppm/encode.json, hand cases first (part of the ppm area's files)."""
+    return CaseFile("ppm/encode.json", "ppm.encode", "spec/ppm.md#encode", NOTES,
+                    hand_ppm_encode.ALL + oracle_cases())

@@ -1,4 +1,4 @@
-"""Generate cases/render/shade.json and cases/render/scene.json: `python -m cgspec.vectors.render`.
+"""The render area's vector files, cases/render/shade.json and scene.json (`python -m cgspec.vectors render`).
 
 Hand cases (hand_render.py) first, then oracle cases whose expected values come from
 cgspec.oracle.render (exact rationals composed from the bump and texture oracles, never
@@ -14,7 +14,7 @@ from typing import Any
 
 from ..oracle import render as oracle
 from . import hand_render
-from .common import window, write_case_file
+from .common import CaseFile, window
 
 NOTES_SHADE = {
     "rounding": "quantise is floor(q * 255 + 0.5): a sample at an exact half rounds up, unlike round-half-even.",
@@ -157,13 +157,9 @@ def scene_cases() -> list[dict[str, Any]]:
     return out
 
 
-def main() -> None:
-    p1 = write_case_file("render/shade.json", "render.shade", "spec/render.md#shade", NOTES_SHADE,
-                         hand_render.SHADE + shade_cases())
-    p2 = write_case_file("render/scene.json", "render.scene", "spec/render.md#scene", NOTES_SCENE,
-                         hand_render.SCENE + scene_cases())
-    print(f"{p1}, {p2}")
-
-
-if __name__ == "__main__":
-    main()
+def case_files() -> list[CaseFile]:
+    """Every render file, hand cases first."""
+    return [CaseFile("render/shade.json", "render.shade", "spec/render.md#shade", NOTES_SHADE,
+                     hand_render.SHADE + shade_cases()),
+            CaseFile("render/scene.json", "render.scene", "spec/render.md#scene", NOTES_SCENE,
+                     hand_render.SCENE + scene_cases())]
