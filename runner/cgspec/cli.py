@@ -37,7 +37,12 @@ def _select(cases, op_globs: list[str]):
 
 def cmd_run(a: argparse.Namespace) -> int:
     files = case_files(a.cases)
-    cases = _select(load_cases(files), a.op)
+    loaded = load_cases(files)
+    cases = _select(loaded, a.op)
+    known = None
+    if a.known_failures:
+        from .known_failures import load
+        known = load(a.known_failures)      # before the run: a bad list is a usage error at once
     if not cases:
         print("no cases selected", file=sys.stderr)
         return 2
@@ -58,6 +63,10 @@ def cmd_run(a: argparse.Namespace) -> int:
         with ThreadPoolExecutor(max_workers=len(impls)) as pool:
             rep.runs = list(pool.map(one, impls))
     rep.finished = time.time()
+    verdict = None
+    if known is not None:
+        from .known_failures import apply
+        verdict = apply(known, rep.runs, {c.id for c in loaded})
     writers = {"json": write_json, "junit": write_junit}
     if a.output:
         with open(a.output, "w", encoding="utf-8") as out:
@@ -71,6 +80,15 @@ def cmd_run(a: argparse.Namespace) -> int:
         write_text(rep, sys.stdout, a.max_failures)
     else:
         writers[a.format](rep, sys.stdout)
+    if a.write_known_failures:
+        from .known_failures import template
+        Path(a.write_known_failures).write_text(template(rep.all_results()), encoding="utf-8")
+    if verdict is not None:
+        for line in verdict.lines():
+            print(line, file=sys.stderr)
+        if verdict.problems(a.strict_known_failures):
+            print("the known-failures list is out of date (--strict-known-failures)", file=sys.stderr)
+            return 1
     return 0 if rep.ok else 1
 
 
@@ -153,9 +171,24 @@ def cmd_fuzz(a: argparse.Namespace) -> int:
     return 1 if found else 0
 
 
+class VersionAction(argparse.Action):
+    """Runner, catalogue (suite) and vector-set hash: what a report needs to be reproduced."""
+
+    def __init__(self, option_strings, dest, **kw):
+        super().__init__(option_strings, dest, nargs=0, help="print runner, catalogue and vector-set versions")
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from .paths import CASES
+        files = case_files([CASES])
+        print(f"cgspec runner {__version__}\n"
+              f"catalogue {catalogue().version} (protocol {catalogue().protocol})\n"
+              f"vectors sha256 {vector_set_hash(files)} ({len(files)} files, {len(load_cases(files))} cases, {CASES})")
+        parser.exit()
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="cgspec", description="cgspec conformance runner")
-    p.add_argument("--version", action="version", version=f"cgspec {__version__}")
+    p.add_argument("--version", action=VersionAction)
     sub = p.add_subparsers(dest="command", required=True)
 
     def common(sp: argparse.ArgumentParser, impls: bool = True, cases: bool = True) -> None:
@@ -177,6 +210,12 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--start-timeout", type=float, default=10.0, help="seconds to wait for hello (default 10)")
     r.add_argument("--window", type=int, default=64, help="calls in flight (default 64)")
     r.add_argument("--quiet", action="store_true", help="no progress bar; with --output, no text summary")
+    r.add_argument("--known-failures", metavar="FILE",
+                   help="TOML/JSON of vector ids expected to fail, each with a reason: they do not fail the run")
+    r.add_argument("--strict-known-failures", action="store_true",
+                   help="a listed vector that passes (stale) or is not in the vector set fails the run")
+    r.add_argument("--write-known-failures", metavar="FILE",
+                   help="write every non-passing vector of this run as a known-failures file to fill in")
     r.set_defaults(func=cmd_run)
 
     ls = sub.add_parser("list", help="ops, vector counts, and which implementations support each")

@@ -37,7 +37,7 @@ class RunReport:
 
     @property
     def ok(self) -> bool:
-        return all(r.passed for r in self.all_results())
+        return all(r.passed or r.known_failure for r in self.all_results())
 
     def header(self) -> dict[str, Any]:
         cat = catalogue()
@@ -86,6 +86,8 @@ def record(r: CaseResult) -> dict[str, Any]:
         rec["diffs"] = [diff_json(d) for d in r.diffs]
     if r.note:
         rec["note"] = r.note
+    if r.known_failure:
+        rec["known_failure"] = r.known_failure
     if r.diagnostics:
         rec["diagnostics"] = r.diagnostics
     rec["seconds"] = round(r.seconds, 6)
@@ -123,15 +125,19 @@ def failure_text(r: CaseResult) -> str:
 def write_junit(rep: RunReport, out: TextIO) -> None:
     root = ET.Element("testsuites", name="cgspec", tests=str(len(rep.all_results())))
     for run in rep.runs:
-        counts = Counter(r.outcome for r in run.results)
+        counts = Counter(r.outcome for r in run.results if not r.known_failure)
+        known = sum(1 for r in run.results if r.known_failure)
         suite = ET.SubElement(root, "testsuite", name=run.impl.label, tests=str(len(run.results)),
                               failures=str(counts["fail"] + counts["error-mismatch"]),
                               errors=str(counts["crash"] + counts["timeout"] + counts["protocol-error"]),
-                              skipped=str(counts["unsupported"]),
+                              skipped=str(counts["unsupported"] + known),
                               time=f"{sum(r.seconds for r in run.results):.3f}")
         for r in run.results:
             tc = ET.SubElement(suite, "testcase", name=r.case.id, classname=r.case.op, time=f"{r.seconds:.6f}")
-            if r.outcome in ("fail", "error-mismatch"):
+            if r.known_failure:     # like pytest's xfail: skipped, with the reason and what happened
+                el = ET.SubElement(tc, "skipped", message=f"known failure: {r.known_failure}", type="known-failure")
+                el.text = failure_text(r)
+            elif r.outcome in ("fail", "error-mismatch"):
                 el = ET.SubElement(tc, "failure", message=short_reason(r), type=r.outcome)
                 el.text = failure_text(r)
             elif r.outcome in ("crash", "timeout", "protocol-error"):
@@ -206,7 +212,8 @@ def write_text(rep: RunReport, out: TextIO, max_failures: int = 25, color: Optio
     table.add_row("all", *totals)
     console.print(table)
     for run in rep.runs:
-        bad = [r for r in run.results if r.outcome not in ("pass", "acceptable", "unsupported")]
+        bad = [r for r in run.results
+               if r.outcome not in ("pass", "acceptable", "unsupported") and not r.known_failure]
         for r in bad[:max_failures]:
             print_failure(console, r)
         if len(bad) > max_failures:

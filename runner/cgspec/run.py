@@ -47,6 +47,7 @@ class CaseResult:
     note: str = ""                      # why, for outcomes that are not a comparison
     diagnostics: list[str] = field(default_factory=list)
     seconds: float = 0.0
+    known_failure: str = ""             # the reason, when a known-failures list expects this to fail
 
     @property
     def passed(self) -> bool:

@@ -27,9 +27,9 @@ ALL_FORMATS = {"gradescope": "gradescope.json", "prairielearn": "prairielearn.js
 def reference_python_command() -> list[str]:
     """The Python reference, runnable by the sandbox user: the venv's interpreter may live where
     that user cannot go (pyenv under /root), and cgref needs nothing but the standard library."""
-    from ..paths import ROOT
+    from ..paths import cgref_path
     from .sandbox import python_for_sandbox
-    return ["/usr/bin/env", f"PYTHONPATH={ROOT / 'impl-python'}", python_for_sandbox(), "-m", "cgref.driver"]
+    return ["/usr/bin/env", f"PYTHONPATH={cgref_path()}", python_for_sandbox(), "-m", "cgref.driver"]
 
 
 def _select(cases, globs):
