@@ -220,3 +220,20 @@ mutation: venv $(VENV)/.mutation
 
 bench-fuzz: venv build
 	$(PY) -m cgspec.bench
+
+# --- packaging, releases, the vectors in other test runners (issue 15) --------------------
+# `make dist` stages runner/ + impl-python/cgref + spec/, cases/, CHANGELOG.md (as
+# cgspec/_data) and builds one pure-Python wheel into dist/ (tools/dist.py). `make test-dist`
+# installs it into fresh venvs on Python 3.10 and 3.13 (pyenv, where present) and uses it from
+# an empty folder. `make release-check`: no released id's expectation changed silently.
+DIST_DIR := dist
+.PHONY: dist test-dist release-check
+
+dist: venv ## build the cgspec wheel (runner, spec, catalogue, schemas, vectors, cgref) into dist/
+	$(PY) tools/dist.py --out $(DIST_DIR)
+
+test-dist: dist ## install the wheel into fresh 3.10 / 3.13 venvs and use it from an empty folder
+	CGSPEC_WHEEL=$$(ls $(DIST_DIR)/cgspec-*.whl) $(PY) -m pytest -q runner/tests/test_dist_wheel.py
+
+release-check: venv ## every released vector id unchanged or listed in CHANGELOG.md
+	$(PY) -m cgspec.releases check
