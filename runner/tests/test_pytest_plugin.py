@@ -155,3 +155,17 @@ def test_vectors_for_an_unknown_op_is_an_error():
     from cgspec.pytest import load_vectors
     with pytest.raises(ValueError, match="no vectors"):
         load_vectors("clip.nonexistent")
+
+
+def test_the_python_kit_runs_the_vectors_with_plain_pytest(pytester, tmp_path):
+    from cgspec.grade.scaffold import scaffold
+    kit = scaffold("python", tmp_path / "kit")
+    with open(kit / "ops.py", "a") as f:         # a student who has written one op, with cgref's help
+        f.write("\nfrom cgref import clip as _clip\n\ndef clip_lb_rule(p, q):\n    return _clip.lb_rule(p, q)\n")
+    pytester.chdir()
+    r = pytester.runpytest(str(kit), "-q", "-k", "lb-rule or outcode", "-p", "no:cacheprovider")
+    out = r.parseoutcomes()
+    n = n_vectors("clip.lb_rule")
+    # lb_rule passes (its argument-shape vectors are the driver's and skipped); outcode is a stub: skipped
+    assert out.get("failed", 0) == 0 and 0 < out["passed"] < n
+    assert out["passed"] + out["skipped"] == n + n_vectors("clip.outcode")

@@ -390,6 +390,8 @@ def files(lang: str, cat: Optional[Catalogue] = None) -> dict[str, str]:
     cat = cat or catalogue()
     out = GENERATORS[lang](cat)
     out["README.md"] = readme(lang, cat)
+    from ..native import native_test_files      # the vectors in pytest / ctest / cargo test
+    out.update(native_test_files(lang))
     return out
 
 

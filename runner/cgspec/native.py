@@ -1,0 +1,15 @@
+"""The vectors in each language's own test runner: the files a starter kit gets for it.
+
+python: test_vectors.py (pytest, through cgspec.pytest, in-process).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+TEMPLATES = Path(__file__).parent / "grade" / "templates"
+NATIVE = {"python": {"test_vectors.py": "python/test_vectors.py"}}
+
+
+def native_test_files(lang: str) -> dict[str, str]:
+    return {rel: (TEMPLATES / src).read_text(encoding="utf-8") for rel, src in NATIVE.get(lang, {}).items()}
