@@ -237,3 +237,11 @@ test-dist: dist ## install the wheel into fresh 3.10 / 3.13 venvs and use it fro
 
 release-check: venv ## every released vector id unchanged or listed in CHANGELOG.md
 	$(PY) -m cgspec.releases check
+
+# The C++ package: cmake --install, find_package(cgref) from impl-cpp/cmake/consumer, whose
+# GoogleTest tests are the vectors (cgspec/gtest.h): about a minute.
+.PHONY: test-cpp-package
+test: test-cpp-package
+
+test-cpp-package: venv build-cpp ## install the C++ library and build a find_package(cgref) consumer whose gtests are the vectors
+	$(PY) -m pytest -q runner/tests/test_cpp_package.py

@@ -68,3 +68,6 @@ gtest_discover_tests(cgref-tests TEST_FILTER "-Cases/*:Vectors.*")
 # The shared vectors: one ctest test, since the files (and so the gtest names) are
 # listed when the binary runs; gtest reports each file, and each failing case by id.
 add_test(NAME vectors COMMAND cgref-tests "--gtest_filter=Cases/*:Vectors.*")
+
+# CMake install and export, and the GoogleTest vector harness (cgspec/gtest.h): cmake/install.cmake
+include(cmake/install.cmake)
