@@ -245,3 +245,11 @@ test: test-cpp-package
 
 test-cpp-package: venv build-cpp ## install the C++ library and build a find_package(cgref) consumer whose gtests are the vectors
 	$(PY) -m pytest -q runner/tests/test_cpp_package.py
+
+# The crate cgref as crates.io would take it; cgspec-vectors' own tests run in test-rust.
+.PHONY: test-rust-crate
+test: test-rust-crate
+
+test-rust-crate: apt-deps ## cargo package --list and cargo publish --dry-run for the crate cgref
+	$(CARGO) package --list --allow-dirty --manifest-path $(RUST_MANIFEST) -p cgref
+	$(CARGO) publish --dry-run --allow-dirty --quiet --manifest-path $(RUST_MANIFEST) -p cgref
