@@ -171,6 +171,12 @@ def cmd_fuzz(a: argparse.Namespace) -> int:
     return 1 if found else 0
 
 
+def cmd_data_dir(a: argparse.Namespace) -> int:
+    from .paths import ROOT
+    print(ROOT)
+    return 0
+
+
 class VersionAction(argparse.Action):
     """Runner, catalogue (suite) and vector-set hash: what a report needs to be reproduced."""
 
@@ -236,6 +242,13 @@ def build_parser() -> argparse.ArgumentParser:
     fz.add_argument("--no-write", dest="write", action="store_false",
                     help="do not write shrunk failures as regression vectors")
     fz.set_defaults(func=cmd_fuzz)
+
+    dd = sub.add_parser("data-dir", help="print the folder holding spec/ and cases/ (for CGSPEC_DATA in gtest / cargo test)")
+    dd.set_defaults(func=cmd_data_dir)
+
+    cl = sub.add_parser("classroom", help="write a GitHub Classroom autograding workflow for a starter kit")
+    from .classroom import add_arguments as add_classroom_arguments
+    add_classroom_arguments(cl)
 
     # grading: grade, rubric, scaffold, report, autograder (spec/grading.md)
     from .grade.commands import add_commands as add_grade_commands

@@ -19,6 +19,19 @@ def n_vectors(op):
     return sum(1 for c in load_cases(case_files()) if c.op == op)
 
 
+# a student who has written clip.lb_rule in ops.py (with the reference's help)
+SOLVED_LB_RULE = """
+from cgref import clip as _clip
+from cgref.errors import CgError as _CgError
+
+def clip_lb_rule(p, q):
+    try:
+        return _clip.lb_rule(p, q)
+    except _CgError as e:
+        raise SpecError(e.code, str(e)) from None
+"""
+
+
 def test_every_vector_is_one_item_named_by_its_id(pytester):
     r = pytester.runpytest("--cgspec-impl", "python", "--cgspec-op", "clip.lb_rule", "--collect-only", "-q")
     ids = [line for line in r.outlines if line.startswith("cgspec[python]::")]
@@ -161,7 +174,7 @@ def test_the_python_kit_runs_the_vectors_with_plain_pytest(pytester, tmp_path):
     from cgspec.grade.scaffold import scaffold
     kit = scaffold("python", tmp_path / "kit")
     with open(kit / "ops.py", "a") as f:         # a student who has written one op, with cgref's help
-        f.write("\nfrom cgref import clip as _clip\n\ndef clip_lb_rule(p, q):\n    return _clip.lb_rule(p, q)\n")
+        f.write(SOLVED_LB_RULE)
     pytester.chdir()
     r = pytester.runpytest(str(kit), "-q", "-k", "lb-rule or outcode", "-p", "no:cacheprovider")
     out = r.parseoutcomes()
