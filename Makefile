@@ -253,3 +253,19 @@ test: test-rust-crate
 test-rust-crate: apt-deps ## cargo package --list and cargo publish --dry-run for the crate cgref
 	$(CARGO) package --list --allow-dirty --manifest-path $(RUST_MANIFEST) -p cgref
 	$(CARGO) publish --dry-run --allow-dirty --quiet --manifest-path $(RUST_MANIFEST) -p cgref
+
+# The spec as a static site (MkDocs; mkdocs.yml, docs/site/hooks.py): each section with its
+# vectors inline, the spec's own <a id> anchors (clip.html#lb-rule), works from file://.
+SITE_DIR := build/site
+.PHONY: site test-site
+test: test-site
+
+$(VENV)/.site: requirements-site.txt | venv
+	$(VENV)/bin/pip install -q --disable-pip-version-check -r requirements-site.txt
+	touch $@
+
+site: venv $(VENV)/.site ## render the spec with its vectors inline into build/site (open build/site/index.html)
+	$(VENV)/bin/mkdocs build -q -f mkdocs.yml -d $(SITE_DIR)
+
+test-site: site report-deps ## the site in headless Chromium: sections list their vectors, every link resolves
+	cd $(HTML_TEST) && SITE=$(CURDIR)/$(SITE_DIR) CASES=$(CURDIR)/cases node --test site.test.mjs
