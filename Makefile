@@ -269,3 +269,18 @@ site: venv $(VENV)/.site ## render the spec with its vectors inline into build/s
 
 test-site: site report-deps ## the site in headless Chromium: sections list their vectors, every link resolves
 	cd $(HTML_TEST) && SITE=$(CURDIR)/$(SITE_DIR) CASES=$(CURDIR)/cases node --test site.test.mjs
+
+# How popular libraries fare (peers/): adapters for pygame, OpenCV, Shapely, Pillow and netpbm,
+# installed into their own venv (build/peers/venv, not the runner's), run at the tolerant level;
+# writes docs/peers.md. Not part of make test (it downloads the libraries); its logic is tested
+# without them in runner/tests/test_peers.py.
+PEERS_VENV := build/peers/venv
+.PHONY: peers
+
+$(PEERS_VENV)/.installed: peers/requirements.txt
+	python3 -m venv $(PEERS_VENV)
+	$(PEERS_VENV)/bin/pip install -q --disable-pip-version-check -r peers/requirements.txt
+	touch $@
+
+peers: venv apt-deps $(PEERS_VENV)/.installed ## run the vectors on pygame, OpenCV, Shapely, Pillow, netpbm; write docs/peers.md
+	$(PY) peers/run.py --python $(PEERS_VENV)/bin/python
