@@ -44,8 +44,9 @@ def env(request, tmp_path_factory):
     clean = {k: v for k, v in os.environ.items() if not k.startswith(("CGSPEC", "PYTHON", "VIRTUAL_ENV"))}
     clean["PATH"] = f"{venv / 'bin'}:{clean.get('PATH', '/usr/bin:/bin')}"
 
-    def run(*args, ok=(0,), cwd=empty):
-        r = subprocess.run(list(args), cwd=cwd, env=clean, text=True, capture_output=True, timeout=600)
+    def run(*args, ok=(0,), cwd=empty, extra_env=None):
+        r = subprocess.run(list(args), cwd=cwd, env={**clean, **(extra_env or {})}, text=True,
+                           capture_output=True, timeout=600)
         assert r.returncode in ok, f"{args} -> {r.returncode}\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}"
         return r
     run.venv, run.empty, run.python = venv, empty, str(venv / "bin" / "python")
@@ -92,3 +93,48 @@ def test_scaffold_grade_report(env):
     assert grade["max_score"] > 0 and grade["score"] == 0       # the stubs answer unsupported
     env("cgspec", "report", "grade.json", "-o", "report.html")
     assert "clip." in (env.empty / "report.html").read_text()
+
+
+SOLVED_LB_RULE = """
+from cgref import clip as _clip
+from cgref.errors import CgError as _CgError
+
+def clip_lb_rule(p, q):
+    try:
+        return _clip.lb_rule(p, q)
+    except _CgError as e:
+        raise SpecError(e.code, str(e)) from None
+"""
+
+
+def test_pytest_plugin_from_the_wheel(env):
+    from cgspec.cases import load_cases
+    n = sum(1 for c in load_cases(case_files()) if c.op == "clip.lb_rule")
+    r = env("pytest", "-q", "-p", "no:cacheprovider", "--cgspec-impl", "python", "--cgspec-op", "clip.lb_rule")
+    assert f"{n} passed" in r.stdout
+    env("cgspec", "scaffold", "--lang", "python", "pykit")
+    r = env("pytest", "-q", "-p", "no:cacheprovider", "pykit", "-k", "lb-rule")
+    assert f"{n} skipped" in r.stdout                       # stubs: Unsupported
+    with open(env.empty / "pykit" / "ops.py", "a") as f:
+        f.write(SOLVED_LB_RULE)
+    r = env("pytest", "-q", "-p", "no:cacheprovider", "pykit", "-k", "lb-rule")
+    assert " passed" in r.stdout and "failed" not in r.stdout
+
+
+def test_cargo_test_on_the_wheels_data(env):
+    """cgspec data-dir gives the Rust harness (impl-rust/cgspec-vectors) the installed vectors."""
+    import shutil
+    from cgspec.paths import ROOT
+    if not shutil.which("cargo"):
+        pytest.skip("no cargo")
+    data = env("cgspec", "data-dir").stdout.strip()
+    assert data.startswith(str(env.venv))
+    r = env("cargo", "test", "--release", "--quiet", "--manifest-path", str(ROOT / "impl-rust" / "Cargo.toml"),
+            "-p", "cgspec-vectors", "--test", "harness", cwd=ROOT, extra_env={"CGSPEC_DATA": data})
+    # the same count as the repository's vectors, read from the wheel's copy
+    from cgspec.cases import load_cases
+    n = sum(1 for c in load_cases(case_files()) if c.op == "clip.outcode")
+    assert f"{n} passed" in r.stdout
+    # and it is the wheel's copy it read: with no data there, the harness stops
+    env("cargo", "test", "--release", "--quiet", "--manifest-path", str(ROOT / "impl-rust" / "Cargo.toml"),
+        "-p", "cgspec-vectors", "--test", "harness", cwd=ROOT, extra_env={"CGSPEC_DATA": str(env.empty)}, ok=(101,))
