@@ -93,11 +93,6 @@ std::vector<Vector> load_vectors(const std::string &op, const fs::path &data) {
     return out;
 }
 
-std::string check(const Vector &v, const Fn &fn) {
-    const char *level = std::getenv("CGSPEC_LEVEL");
-    return check(v, fn, level && *level ? level : "strict", data_dir());
-}
-
 std::string check(const Vector &v, const Fn &fn, const std::string &level, const fs::path &data) {
     const json &c = v.data;
     Reply got;

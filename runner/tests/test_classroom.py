@@ -79,9 +79,9 @@ def test_one_graded_step_per_rubric_item_with_its_points(tmp_path, lang):
     assert (builds[0]["run"] if builds else None) == KITS[lang].build
 
 
-def test_a_rubric_split_by_flags_keeps_names_and_fractional_points(tmp_path):
+def test_a_rubric_split_by_flags_keeps_names_and_fractional_points(tmp_path, monkeypatch):
     (tmp_path / "rubric.toml").write_text(RUBRIC)
-    os.chdir(tmp_path)
+    monkeypatch.chdir(tmp_path)
     doc = write(tmp_path, "--lang", "python", "--rubric", "rubric.toml")
     grade, _ = graders(doc)
     assert [s["with"]["max-score"] for s in grade] == [2.5, 4, 3]
@@ -94,10 +94,10 @@ def run_step(command, cwd):
     return subprocess.run(command, shell=True, cwd=cwd, env=env, text=True, capture_output=True, timeout=300)
 
 
-def test_each_steps_command_runs_locally_and_scores_what_passes(tmp_path):
+def test_each_steps_command_runs_locally_and_scores_what_passes(tmp_path, monkeypatch):
     kit = scaffold("python", tmp_path / "kit")
     (kit / "rubric.toml").write_text(RUBRIC)
-    os.chdir(kit)
+    monkeypatch.chdir(kit)
     doc = write(kit, "--lang", "python", "--rubric", "rubric.toml", "--install", "cgspec --version")
     grade, steps = graders(doc)
     for s in steps:                          # the plain steps (here: the install stand-in)
@@ -114,9 +114,9 @@ def test_each_steps_command_runs_locally_and_scores_what_passes(tmp_path):
     assert "clip.outcode" in results[2].stdout and "unsupported" in results[2].stdout
 
 
-def test_check_selects_exactly_the_items_vectors(tmp_path, capsys):
+def test_check_selects_exactly_the_items_vectors(tmp_path, capsys, monkeypatch):
     (tmp_path / "rubric.toml").write_text(RUBRIC)
-    os.chdir(tmp_path)
+    monkeypatch.chdir(tmp_path)
     rc = main(["classroom", "--check", "lb_rule: the lecture's table", "--impl", "python", "--rubric", "rubric.toml"])
     assert rc == 0
     out = capsys.readouterr().out

@@ -22,7 +22,7 @@ pytestmark = pytest.mark.skipif(not (BUILD / "CMakeCache.txt").exists() or not s
 
 def sh(*cmd, ok=(0,), **kw):
     r = subprocess.run([str(c) for c in cmd], text=True, capture_output=True, timeout=900, **kw)
-    assert r.returncode in ok, f"{cmd} -> {r.returncode}\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}"
+    assert r.returncode in ok, f"{cmd} -> {r.returncode}\n{r.stdout[:3000]}\n{r.stderr[-3000:]}"
     return r
 
 
@@ -34,7 +34,7 @@ def consumer(tmp_path_factory):
     sh("cmake", "--install", BUILD, "--prefix", prefix)
     sh("cmake", "-S", CONSUMER, "-B", build, "-G", "Ninja", f"-DCMAKE_PREFIX_PATH={prefix}")
     sh("cmake", "--build", build, "-j2")
-    return prefix, build
+    return prefix, build, tmp      # tmp: a folder with no spec/ in it, to run the binaries from
 
 
 def outcode_vectors():
@@ -42,7 +42,7 @@ def outcode_vectors():
 
 
 def test_the_install_carries_the_catalogue_and_every_vector(consumer):
-    prefix, _ = consumer
+    prefix, _, _ = consumer
     data = prefix / "share" / "cgspec"
     assert (data / "spec" / "ops.json").is_file()
     shipped = sorted(p.relative_to(data / "cases") for p in (data / "cases").rglob("*.json"))
@@ -51,8 +51,8 @@ def test_the_install_carries_the_catalogue_and_every_vector(consumer):
 
 
 def test_a_right_function_passes_one_test_per_vector(consumer):
-    _, build = consumer
-    r = sh(build / "outcode_right")
+    _, build, elsewhere = consumer
+    r = sh(build / "outcode_right", cwd=elsewhere)
     n = len(outcode_vectors())
     assert f"[  PASSED  ] {n} tests." in r.stdout
     assert "Vectors/Outcode.Vector/outcode__" in sh(build / "outcode_right", "--gtest_list_tests").stdout \
@@ -60,8 +60,8 @@ def test_a_right_function_passes_one_test_per_vector(consumer):
 
 
 def test_a_wrong_function_fails_with_the_runners_diff(consumer):
-    _, build = consumer
-    r = sh(build / "outcode_wrong", ok=(1,))
+    _, build, elsewhere = consumer
+    r = sh(build / "outcode_wrong", ok=(1,), cwd=elsewhere)
     failed = int(re.search(r"\[  FAILED  \] (\d+) tests?, listed below", r.stdout).group(1))
     assert 0 < failed < len(outcode_vectors())
     assert "(clip.outcode): fail" in r.stdout and "spec: spec/clip.md#outcode" in r.stdout
@@ -69,7 +69,7 @@ def test_a_wrong_function_fails_with_the_runners_diff(consumer):
 
 
 def test_ctest_lists_each_vector(consumer):
-    _, build = consumer
+    _, build, elsewhere = consumer
     r = sh("ctest", "--test-dir", build, "-N")
     assert f"Total Tests: {2 * len(outcode_vectors())}" in r.stdout
     one = outcode_vectors()[0].id.replace("-", "_").replace("/", "__")

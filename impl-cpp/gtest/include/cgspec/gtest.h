@@ -15,6 +15,7 @@
 // catalogue's comparators (strict by default; $CGSPEC_LEVEL=tolerant). The vectors come from
 // $CGSPEC_DATA (a folder with spec/ and cases/), else from where cgref was installed.
 
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -66,7 +67,12 @@ inline std::vector<Vector> load_vectors(const std::string &op) { return load_vec
 // empty if the vector passes. level: "strict" or "tolerant".
 std::string check(const Vector &v, const Fn &fn, const std::string &level,
                   const std::filesystem::path &data);
-std::string check(const Vector &v, const Fn &fn);  // level from $CGSPEC_LEVEL, default strict
+// Level from $CGSPEC_LEVEL (default strict), data from data_dir(): inline, so that the
+// CGSPEC_DATA_DIR of the project using the header applies.
+inline std::string check(const Vector &v, const Fn &fn) {
+    const char *level = std::getenv("CGSPEC_LEVEL");
+    return check(v, fn, level && *level ? level : "strict", data_dir());
+}
 
 // A JSON number or "NaN" / "Infinity" / "-Infinity" as a double; else SpecError invalid_argument.
 double number(const json &v);
