@@ -124,6 +124,7 @@ def failure_text(r: CaseResult) -> str:
 
 def write_junit(rep: RunReport, out: TextIO) -> None:
     root = ET.Element("testsuites", name="cgspec", tests=str(len(rep.all_results())))
+    header = rep.header()
     for run in rep.runs:
         counts = Counter(r.outcome for r in run.results if not r.known_failure)
         known = sum(1 for r in run.results if r.known_failure)
@@ -132,6 +133,9 @@ def write_junit(rep: RunReport, out: TextIO) -> None:
                               errors=str(counts["crash"] + counts["timeout"] + counts["protocol-error"]),
                               skipped=str(counts["unsupported"] + known),
                               time=f"{sum(r.seconds for r in run.results):.3f}")
+        props = ET.SubElement(suite, "properties")      # what the run can be reproduced from
+        for key in ("runner_version", "catalogue_version", "vectors_sha256", "level"):
+            ET.SubElement(props, "property", name=key, value=str(header[key]))
         for r in run.results:
             tc = ET.SubElement(suite, "testcase", name=r.case.id, classname=r.case.op, time=f"{r.seconds:.6f}")
             if r.known_failure:     # like pytest's xfail: skipped, with the reason and what happened

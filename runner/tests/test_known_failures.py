@@ -58,6 +58,16 @@ def test_junit_reports_a_known_failure_as_skipped_not_failed(vectors, tmp_path):
     assert "replace_v0" in skipped.text          # the diff is still there to read
 
 
+def test_junit_carries_the_versions(vectors, tmp_path):
+    from cgspec.catalogue import catalogue
+    from cgspec.cases import vector_set_hash
+    rc, out = run(vectors, tmp_path, fmt="junit")
+    props = {p.get("name"): p.get("value") for p in ET.parse(out).getroot().iter("property")}
+    assert props["catalogue_version"] == catalogue().version
+    assert props["vectors_sha256"] == vector_set_hash([vectors])
+    assert props["level"] == "strict" and props["runner_version"]
+
+
 def test_a_listed_vector_that_passes_is_stale_and_an_error_when_strict(vectors, tmp_path, capsys):
     kf = write(tmp_path, '"kf/wrong" = "replaces V0"\n"kf/good" = "used to fail"\n')
     assert run(vectors, tmp_path, "--known-failures", str(kf))[0] == 0
