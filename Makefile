@@ -284,3 +284,7 @@ $(PEERS_VENV)/.installed: peers/requirements.txt
 
 peers: venv apt-deps $(PEERS_VENV)/.installed ## run the vectors on pygame, OpenCV, Shapely, Pillow, netpbm; write docs/peers.md
 	$(PY) peers/run.py --python $(PEERS_VENV)/bin/python
+
+.PHONY: test-cpp-kit
+test-cpp-kit: venv build-cpp ## the C++ starter kit's GoogleTest vectors against an installed cgref (builds a kit: a few minutes)
+	CGSPEC_SLOW=1 $(PY) -m pytest -q runner/tests/test_cpp_package.py

@@ -3,6 +3,7 @@
 
 Needs the C++ build (make build-cpp); `make test-cpp-package` runs it."""
 
+import os
 import re
 import shutil
 import subprocess
@@ -74,3 +75,44 @@ def test_ctest_lists_each_vector(consumer):
     assert f"Total Tests: {2 * len(outcode_vectors())}" in r.stdout
     one = outcode_vectors()[0].id.replace("-", "_").replace("/", "__")
     sh("ctest", "--test-dir", build, "-R", f"outcode_right.*{one}$|Outcode.Vector/{one}$", "--output-on-failure")
+
+
+OUTCODE_NO_VALIDATION = '''json clip_outcode(const Point& point, const Window& window) {
+    int code = 0;
+    if (point[1] > window.ymax) code |= 8;
+    else if (point[1] < window.ymin) code |= 4;
+    if (point[0] > window.xmax) code |= 2;
+    else if (point[0] < window.xmin) code |= 1;
+    return code;
+}'''
+
+
+@pytest.mark.skipif(not os.environ.get("CGSPEC_SLOW"), reason="builds a C++ kit with GoogleTest (make test-cpp-kit)")
+def test_the_cpp_kit_runs_the_vectors_as_gtests(consumer):
+    """The starter kit's tests/vectors.cpp: stubs skipped; a student's outcode that forgets to
+    validate passes the geometry and fails exactly the bad-input vectors, with the diff."""
+    from cgspec.grade.scaffold import scaffold
+    prefix, _, elsewhere = consumer
+    kit = scaffold("cpp", elsewhere / "kit")
+    ops = (kit / "src" / "ops.cpp").read_text()
+    stub = 'json clip_outcode(const Point& point, const Window& window) {\n    throw Unsupported("clip.outcode");\n}'
+    assert stub in ops
+    (kit / "src" / "ops.cpp").write_text(ops.replace(stub, OUTCODE_NO_VALIDATION))
+    build = elsewhere / "kit-build"
+    sh("cmake", "-S", kit, "-B", build, "-G", "Ninja", f"-DCMAKE_PREFIX_PATH={prefix}")
+    sh("cmake", "--build", build, "-j2")
+    n_all = len(load_cases(case_files()))
+    listed = sh(build / "student-vectors", "--gtest_list_tests", cwd=elsewhere).stdout
+    assert listed.count("\n  ") == n_all                     # one test per vector of every op
+    r = sh(build / "student-vectors", "--gtest_filter=*outcode__*", ok=(1,), cwd=elsewhere)
+    passed = int(re.search(r"\[  PASSED  \] (\d+) tests?", r.stdout).group(1))
+    failed = int(re.search(r"\[  FAILED  \] (\d+) tests?, listed below", r.stdout).group(1))
+    # the driver itself rejects missing and mistyped arguments; NaN, infinite and inverted
+    # windows reach the function, which does not check them
+    bad_input = {c.id.replace("-", "_").replace("/", "__") for c in outcode_vectors() if "expect_error" in c.data}
+    failing = set(re.findall(r"\[  FAILED  \] Cgspec/Vectors\.Vector/(\S+), where", r.stdout))
+    assert len(failing) == failed > 0 and failing <= bad_input and passed + failed == len(outcode_vectors())
+    assert "expected error: invalid_argument" in r.stdout
+    r = sh(build / "student-vectors", "--gtest_filter=*lb_rule__*", cwd=elsewhere)
+    assert re.search(r"\[  SKIPPED \] \d+ tests?", r.stdout)   # still a stub
+    assert sh("ctest", "--test-dir", build, "-N").stdout.count("Test #") == 1

@@ -49,8 +49,10 @@ struct Vector {
 
 using Fn = std::function<json(const json &args)>;
 
-// $CGSPEC_DATA, else the data folder this package was built or installed with.
-inline std::filesystem::path data_dir() {
+// $CGSPEC_DATA, else the data folder this package was built or installed with. These helpers
+// are static (one copy per translation unit): CGSPEC_DATA_DIR is the using project's
+// definition, and an inline function shared with the library's own copy would break that.
+static inline std::filesystem::path data_dir() {
     if (const char *env = std::getenv("CGSPEC_DATA"); env && *env) return env;
 #ifdef CGSPEC_DATA_DIR
     return CGSPEC_DATA_DIR;
@@ -61,15 +63,14 @@ inline std::filesystem::path data_dir() {
 
 // Every vector of one op (exact name), in file order; throws if there are none.
 std::vector<Vector> load_vectors(const std::string &op, const std::filesystem::path &data);
-inline std::vector<Vector> load_vectors(const std::string &op) { return load_vectors(op, data_dir()); }
+static inline std::vector<Vector> load_vectors(const std::string &op) { return load_vectors(op, data_dir()); }
 
 // The failure text (the runner's: id, spec anchor, args, expected, got, each differing field),
 // empty if the vector passes. level: "strict" or "tolerant".
 std::string check(const Vector &v, const Fn &fn, const std::string &level,
                   const std::filesystem::path &data);
-// Level from $CGSPEC_LEVEL (default strict), data from data_dir(): inline, so that the
-// CGSPEC_DATA_DIR of the project using the header applies.
-inline std::string check(const Vector &v, const Fn &fn) {
+// Level from $CGSPEC_LEVEL (default strict), data from data_dir().
+static inline std::string check(const Vector &v, const Fn &fn) {
     const char *level = std::getenv("CGSPEC_LEVEL");
     return check(v, fn, level && *level ? level : "strict", data_dir());
 }
