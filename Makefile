@@ -67,7 +67,7 @@ build-rust: apt-deps ## cargo build --release of impl-rust
 	$(CARGO) build --release --quiet --manifest-path $(RUST_MANIFEST)
 
 # --- tests ----------------------------------------------------------------------------
-test: test-python test-cpp test-rust validate vectors-check test-runner conformance test-fma test-properties fuzz-ci test-grade test-report grade-attacks test-gallery test-report-drawings ## what CI runs: every test below, installing what is missing
+test: test-python test-cpp test-rust validate vectors-check test-runner conformance test-fma test-properties fuzz-ci test-grade test-report grade-attacks test-gallery test-report-drawings test-cpp-package test-rust-crate test-site ## what CI runs: every test below, installing what is missing
 
 test-python: venv ## pytest of impl-python (unit tests and every vector in-process)
 	$(PY) -m pytest -q impl-python/tests
@@ -280,3 +280,68 @@ test-gallery: venv report-deps ## the gallery page in headless Chromium, with a 
 test-report-drawings: test-report ## the report's drawing of a failing clip case, in headless Chromium
 	cd $(HTML_TEST) && RESULTS=$(CURDIR)/$(REPORT_DIR)/results.json REPORT=$(CURDIR)/$(REPORT_DIR)/report.html \
 	  SCREENSHOT=$(CURDIR)/$(REPORT_DIR)/clip-drawing.png node --test clip_drawing.test.mjs
+
+# --- packaging, releases, the vectors in other test runners --------------------
+# `make dist` stages runner/ + impl-python/cgref + spec/, cases/, CHANGELOG.md (as
+# cgspec/_data) and builds one pure-Python wheel into dist/ (tools/dist.py). `make test-dist`
+# installs it into fresh venvs on Python 3.10 and 3.13 (pyenv, where present) and uses it from
+# an empty folder. `make release-check`: no released id's expectation changed silently.
+DIST_DIR := dist
+.PHONY: dist test-dist release-check
+
+dist: venv ## build the cgspec wheel (runner, spec, catalogue, schemas, vectors, cgref) into dist/
+	$(PY) tools/dist.py --out $(DIST_DIR)
+
+test-dist: dist ## install the wheel into fresh 3.10 / 3.13 venvs and use it from an empty folder
+	CGSPEC_WHEEL=$$(ls $(DIST_DIR)/cgspec-*.whl) $(PY) -m pytest -q runner/tests/test_dist_wheel.py
+
+release-check: venv ## every released vector id unchanged or listed in CHANGELOG.md
+	$(PY) -m cgspec.releases check
+
+# The C++ package: cmake --install, find_package(cgref) from impl-cpp/cmake/consumer, whose
+# GoogleTest tests are the vectors (cgspec/gtest.h): about a minute.
+.PHONY: test-cpp-package
+
+test-cpp-package: venv build-cpp ## install the C++ library and build a find_package(cgref) consumer whose gtests are the vectors
+	$(PY) -m pytest -q runner/tests/test_cpp_package.py
+
+# The crate cgref as crates.io would take it; cgspec-vectors' own tests run in test-rust.
+.PHONY: test-rust-crate
+
+test-rust-crate: apt-deps ## cargo package --list and cargo publish --dry-run for the crate cgref
+	$(CARGO) package --list --allow-dirty --manifest-path $(RUST_MANIFEST) -p cgref
+	$(CARGO) publish --dry-run --allow-dirty --quiet --manifest-path $(RUST_MANIFEST) -p cgref
+
+# The spec as a static site (MkDocs; mkdocs.yml, docs/site/hooks.py): each section with its
+# vectors inline, the spec's own <a id> anchors (clip.html#lb-rule), works from file://.
+SITE_DIR := build/site
+.PHONY: site test-site
+
+$(VENV)/.site: requirements-site.txt | venv
+	$(VENV)/bin/pip install -q --disable-pip-version-check -r requirements-site.txt
+	touch $@
+
+site: venv $(VENV)/.site ## render the spec with its vectors inline into build/site (open build/site/index.html)
+	$(VENV)/bin/mkdocs build -q -f mkdocs.yml -d $(SITE_DIR)
+
+test-site: site report-deps ## the site in headless Chromium: sections list their vectors, every link resolves
+	cd $(HTML_TEST) && SITE=$(CURDIR)/$(SITE_DIR) CASES=$(CURDIR)/cases node --test site.test.mjs
+
+# How popular libraries fare (peers/): adapters for pygame, OpenCV, Shapely, Pillow and netpbm,
+# installed into their own venv (build/peers/venv, not the runner's), run at the tolerant level;
+# writes docs/peers.md. Not part of make test (it downloads the libraries); its logic is tested
+# without them in runner/tests/test_peers.py.
+PEERS_VENV := build/peers/venv
+.PHONY: peers
+
+$(PEERS_VENV)/.installed: peers/requirements.txt
+	python3 -m venv $(PEERS_VENV)
+	$(PEERS_VENV)/bin/pip install -q --disable-pip-version-check -r peers/requirements.txt
+	touch $@
+
+peers: venv apt-deps $(PEERS_VENV)/.installed ## run the vectors on pygame, OpenCV, Shapely, Pillow, netpbm; write docs/peers.md
+	$(PY) peers/run.py --python $(PEERS_VENV)/bin/python
+
+.PHONY: test-cpp-kit
+test-cpp-kit: venv build-cpp ## the C++ starter kit's GoogleTest vectors against an installed cgref (builds a kit: a few minutes)
+	CGSPEC_SLOW=1 $(PY) -m pytest -q runner/tests/test_cpp_package.py

@@ -40,8 +40,8 @@ def reference_provides(name: str) -> list[Path]:
     """What a reference needs copied into the sandbox: the checkout may be in a folder the
     sandbox's user cannot enter (a clone under /root), and with namespaces it is not in view."""
     from ..impls import BUILT
-    from ..paths import ROOT
-    return [ROOT / "impl-python" / "cgref"] if name == "python" else [BUILT[name]]
+    from ..paths import cgref_path
+    return [cgref_path() / "cgref"] if name == "python" else [BUILT[name]]
 
 
 def _select(cases, globs):
