@@ -112,6 +112,7 @@ impl Walker<'_> {
             Some("vec3") => self.sequence(want, got, &[&number; 3], cmp, path),
             Some("array") if want.is_array() => {
                 let n = want.as_array().unwrap().len();
+                let n = node["length"].as_u64().map_or(n, |declared| declared as usize);
                 self.sequence(want, got, &vec![&node["items"]; n], cmp, path)
             }
             Some("object") if want.is_object() => {
