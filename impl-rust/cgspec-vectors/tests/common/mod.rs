@@ -19,7 +19,14 @@ fn window(v: &Json) -> Result<cgref::clip::Window, SpecError> {
 
 pub fn outcode_right(args: &Json) -> Result<Json, SpecError> {
     let (p, w) = (point(&args["point"])?, window(&args["window"])?);
-    cgref::clip::outcode(p, w).map(Json::from).map_err(|e| SpecError {
+    // `numbering` is optional (spec/clip.md#outcode-numbering)
+    let numbering = match args.get("numbering").map(|v| v.as_str()) {
+        None => cgref::clip::Numbering::Spec,
+        Some(Some("spec")) => cgref::clip::Numbering::Spec,
+        Some(Some("lecture")) => cgref::clip::Numbering::Lecture,
+        Some(_) => return Err(SpecError::new("invalid_argument", "numbering: spec or lecture")),
+    };
+    cgref::clip::outcode(p, w).map(|c| Json::from(cgref::clip::renumber_outcode(c, numbering))).map_err(|e| SpecError {
         code: e.code.as_str().into(),
         message: e.message,
         detail: e.detail,
