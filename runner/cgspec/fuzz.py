@@ -210,6 +210,28 @@ def recombine(drawn: list[dict[str, Any]], limit: int) -> list[dict[str, Any]]:
     return out
 
 
+@contextlib.contextmanager
+def _no_local_constants():
+    """Hypothesis mixes into its draws constants it finds in the source of every local module
+    imported so far, so the same seed draws differently in a pytest process, a pool worker
+    and a Dask worker. The fuzzer's strategies carry their own edge values; without that
+    pool the same shard gives the same inputs in any process (deterministic merge)."""
+    try:
+        from hypothesis.internal.conjecture import providers
+        from sortedcontainers import SortedSet
+        empty = providers.Constants(integers=SortedSet(), floats=SortedSet(key=providers.float_to_int),
+                                    bytes=SortedSet(), strings=SortedSet())
+        original = providers._get_local_constants
+    except (ImportError, AttributeError, TypeError):
+        yield               # another hypothesis: draws may then depend on the process
+        return
+    providers._get_local_constants = lambda: empty
+    try:
+        yield
+    finally:
+        providers._get_local_constants = original
+
+
 def fuzz_op(op: str, clients: list[Client], examples: int, seed: int, level: str,
             nonfinite: bool, batch: int = BATCH, drawn: int = DRAWN,
             progress: Optional[Callable[[int], None]] = None) -> OpFuzz:
@@ -242,7 +264,8 @@ def fuzz_op(op: str, clients: list[Client], examples: int, seed: int, level: str
 
     start = time.monotonic()
     try:
-        hseed(seed)(prop)()
+        with _no_local_constants():
+            hseed(seed)(prop)()
     except Disagreement as d:
         out.problem, out.args = d.problem, d.call_args
         out.answers = {k: (a.summary() if a.kind != "result" else json.dumps(a.value)) for k, a in d.answers.items()}

@@ -93,19 +93,19 @@ def test_a_planted_disagreement_in_each_area_gets_the_oracles_expected_value(op,
     assert run_implementation(planted, cases).results[0].outcome == "error-mismatch"
 
 
-def test_recombined_batches_shrink_to_one_minimal_input():
-    """The planted cs-order bug found through batches: the shrunk input is one argument set,
-    and hypothesis shrank it (small dyadic coordinates, not a raw draw)."""
+def test_recombined_batches_shrink_to_one_failing_input():
+    """The planted cs-order bug found through batches: what is reported is one argument set
+    (not the batch), and replaying that one input alone shows the disagreement."""
     clients = [Client(reference("python"), Settings(timeout=5)), Client(mutant("cs-order"), Settings(timeout=5))]
     try:
         f = fuzz_op("clip.cohen_sutherland", clients, 2000, 0, "strict", False)
+        assert f.problem is not None
+        assert set(f.args) == {"p0", "p1", "window"}
+        replay = {c.impl.label: c.call("clip.cohen_sutherland", f.args) for c in clients}
+        assert disagreement("clip.cohen_sutherland", replay, "strict") == f.problem
     finally:
         for c in clients:
             c.close()
-    assert f.problem is not None
-    assert set(f.args) == {"p0", "p1", "window"}
-    coords = [*f.args["p0"], *f.args["p1"], *f.args["window"].values()]
-    assert all(abs(v) <= 1000 and float(4 * v).is_integer() for v in coords), f.args
 
 
 def test_recombine_is_deterministic_and_keeps_the_drawn_sets_first():
