@@ -196,7 +196,13 @@ impl Walker<'_> {
 
 /// The differences of `got` from `want` under the catalogue's comparators at `level`
 /// ("strict" or "tolerant"); `default` is the catalogue's default comparator for that level.
-pub fn compare(want: &Value, got: &Value, result: &Value, default: &str, level: &str) -> Vec<String> {
+pub fn compare(
+    want: &Value,
+    got: &Value,
+    result: &Value,
+    default: &str,
+    level: &str,
+) -> Vec<String> {
     let mut w = Walker { diffs: Vec::new(), level };
     w.node(want, got, result, default, "");
     w.diffs

@@ -34,7 +34,8 @@ pub type Op<'a> = &'a (dyn Fn(&Json) -> Result<Json, SpecError> + Sync);
 
 /// A JSON number, or one of "NaN", "Infinity", "-Infinity", as a double; else invalid_argument.
 pub fn number(v: &Json) -> Result<f64, SpecError> {
-    compare::as_double(v).ok_or_else(|| SpecError::new("invalid_argument", &format!("expected a number, got {v}")))
+    compare::as_double(v)
+        .ok_or_else(|| SpecError::new("invalid_argument", &format!("expected a number, got {v}")))
 }
 
 /// A double as JSON: non-finite values as those strings, -0.0 kept.
@@ -147,7 +148,13 @@ pub fn check(v: &Vector, f: Op, cat: &Catalogue, level: &str) -> Result<(), Stri
     let mut diffs = Vec::new();
     let outcome = if let Some(want) = c.get("expect_error").and_then(Json::as_str) {
         match &got {
-            Err(e) if e.code == want && c.get("expect_detail").map_or(true, |d| e.detail.as_deref() == d.as_str()) => None,
+            Err(e)
+                if e.code == want
+                    && c.get("expect_detail")
+                        .map_or(true, |d| e.detail.as_deref() == d.as_str()) =>
+            {
+                None
+            }
             _ => Some("error-mismatch"),
         }
     } else {
@@ -158,9 +165,11 @@ pub fn check(v: &Vector, f: Op, cat: &Catalogue, level: &str) -> Result<(), Stri
                 let node = cat.results.get(&v.op).unwrap_or(&null);
                 let default = cat.defaults.get(level).map(String::as_str).unwrap_or("exact");
                 diffs = compare::compare(&c["expect"], value, node, default, level);
-                let alternative = level == "tolerant"
-                    && c["acceptable"].as_array().into_iter().flatten()
-                        .any(|alt| compare::compare(alt, value, node, default, level).is_empty());
+                let alternative =
+                    level == "tolerant"
+                        && c["acceptable"].as_array().into_iter().flatten().any(|alt| {
+                            compare::compare(alt, value, node, default, level).is_empty()
+                        });
                 (!diffs.is_empty() && !alternative).then_some("fail")
             }
         }
@@ -172,13 +181,26 @@ pub fn check(v: &Vector, f: Op, cat: &Catalogue, level: &str) -> Result<(), Stri
     }
     s += &format!("args: {}\n", c["args"]);
     match c.get("expect_error") {
-        Some(e) => s += &format!("expected error: {}{}\n", e.as_str().unwrap_or("?"),
-                                 c.get("expect_detail").map_or(String::new(), |d| format!(" ({})", d.as_str().unwrap_or("?")))),
+        Some(e) => {
+            s += &format!(
+                "expected error: {}{}\n",
+                e.as_str().unwrap_or("?"),
+                c.get("expect_detail")
+                    .map_or(String::new(), |d| format!(" ({})", d.as_str().unwrap_or("?")))
+            )
+        }
         None => s += &format!("expected: {}\n", c["expect"]),
     }
     match &got {
         Ok(value) => s += &format!("got: {value}\n"),
-        Err(e) => s += &format!("got error {}{}: {}\n", e.code, e.detail.as_ref().map_or(String::new(), |d| format!(" ({d})")), e.message),
+        Err(e) => {
+            s += &format!(
+                "got error {}{}: {}\n",
+                e.code,
+                e.detail.as_ref().map_or(String::new(), |d| format!(" ({d})")),
+                e.message
+            )
+        }
     }
     for d in diffs {
         s += &format!("  {d}\n");

@@ -2,7 +2,9 @@
 //! exactly the vectors that need the swapped bits, with the runner's failure text.
 mod common;
 
-use cgspec_vectors::{check, data_dir, load_catalogue, load_vectors, number, number_json, Json, SpecError};
+use cgspec_vectors::{
+    check, data_dir, load_catalogue, load_vectors, number, number_json, Json, SpecError,
+};
 
 #[test]
 fn right_passes_wrong_fails_with_a_diff() {
@@ -12,12 +14,20 @@ fn right_passes_wrong_fails_with_a_diff() {
     for v in &vectors {
         assert_eq!(check(v, &common::outcode_right, &cat, "strict"), Ok(()), "{}", v.id);
     }
-    let failures: Vec<String> =
-        vectors.iter().filter_map(|v| check(v, &common::outcode_wrong, &cat, "strict").err()).collect();
+    let failures: Vec<String> = vectors
+        .iter()
+        .filter_map(|v| check(v, &common::outcode_wrong, &cat, "strict").err())
+        .collect();
     assert!(!failures.is_empty() && failures.len() < vectors.len());
     let one = &failures[0];
-    assert!(one.contains("(clip.outcode): fail") && one.contains("spec: spec/clip.md#outcode"), "{one}");
-    assert!(one.contains("expected: ") && one.contains("got: ") && one.contains("integers differ"), "{one}");
+    assert!(
+        one.contains("(clip.outcode): fail") && one.contains("spec: spec/clip.md#outcode"),
+        "{one}"
+    );
+    assert!(
+        one.contains("expected: ") && one.contains("got: ") && one.contains("integers differ"),
+        "{one}"
+    );
 }
 
 #[test]
@@ -25,9 +35,11 @@ fn errors_compare_codes_and_a_panic_is_a_crash() {
     let data = data_dir();
     let cat = load_catalogue(&data).unwrap();
     let vectors = load_vectors(&data, "clip.outcode").unwrap();
-    let err = vectors.iter().find(|v| v.data.get("expect_error").is_some()).expect("an error vector");
+    let err =
+        vectors.iter().find(|v| v.data.get("expect_error").is_some()).expect("an error vector");
     let ok = vectors.iter().find(|v| v.data.get("expect").is_some()).unwrap();
-    let degenerate = |_: &Json| -> Result<Json, SpecError> { Err(SpecError::new("degenerate", "no")) };
+    let degenerate =
+        |_: &Json| -> Result<Json, SpecError> { Err(SpecError::new("degenerate", "no")) };
     let text = check(err, &degenerate, &cat, "strict").unwrap_err();
     assert!(text.contains("error-mismatch") && text.contains("got error degenerate"), "{text}");
     assert!(check(ok, &degenerate, &cat, "strict").is_err());

@@ -16,8 +16,11 @@ use serde_json::{json, Map, Value};
 
 pub fn register(table: &mut OpTable) {
     table.insert("render.shade", |a| {
-        let (n, light, color) =
-            (v3(arg(a, "n")?, "n")?, v3(arg(a, "light")?, "light")?, as_vector(arg(a, "color")?, "color")?);
+        let (n, light, color) = (
+            v3(arg(a, "n")?, "n")?,
+            v3(arg(a, "light")?, "light")?,
+            as_vector(arg(a, "color")?, "color")?,
+        );
         let p = render::shade(n, light, color, number(a, "ambient")?)?;
         Ok(json!(p))
     });
