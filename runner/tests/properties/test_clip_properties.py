@@ -124,8 +124,10 @@ def test_outcode_bits_match_the_four_comparisons(impl, a):
     if code is None:
         return
     (x, y), w = a["point"], a["window"]
-    assert bool(code & 8) == (y > w["ymax"]) and bool(code & 4) == (y < w["ymin"])
-    assert bool(code & 2) == (x > w["xmax"]) and bool(code & 1) == (x < w["xmin"])
+    # (top, bottom, right, left): the spec's numbering, or the slide's (spec/clip.md#outcode-numbering)
+    top, bottom, right, left = (8, 2, 1, 4) if a.get("numbering") == "lecture" else (8, 4, 2, 1)
+    assert bool(code & top) == (y > w["ymax"]) and bool(code & bottom) == (y < w["ymin"])
+    assert bool(code & right) == (x > w["xmax"]) and bool(code & left) == (x < w["xmin"])
 
 
 @given(args_for("clip.liang_barsky"))
