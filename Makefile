@@ -81,8 +81,8 @@ test-rust: build-rust ## cargo test of impl-rust (every vector in-process)
 validate: venv ## cgspec validate: every vector file against the schemas and the op catalogue
 	$(CGSPEC) validate
 
-test-runner: venv ## pytest of the runner (oracles, generators, runner, grader; no properties)
-	$(PY) -m pytest -q runner/tests --ignore=runner/tests/properties
+test-runner: venv ## pytest of the runner (oracles, generators, runner, formats; properties and the grading suite have their own targets)
+	$(PY) -m pytest -q runner/tests --ignore=runner/tests/properties --ignore=runner/tests/grade
 
 test-properties: venv build ## invariants through the protocol, bounded profile (batched: 16 inputs per round trip)
 	CGSPEC_PROFILE=ci $(PY) -m pytest -q runner/tests/properties

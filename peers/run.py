@@ -40,6 +40,8 @@ def write_cases(peer: str, ops: dict[str, tuple[str, ...]], out: Path) -> list[P
     out.mkdir(parents=True, exist_ok=True)
     written = []
     for f in sorted((ROOT / "cases").rglob("*.json")):
+        if f.parent.name == "numbers":      # number-token vectors: only meaningful sent as written
+            continue
         doc = json.loads(f.read_text())
         if doc["op"] not in ops:
             continue
@@ -101,6 +103,8 @@ def summarize(results: dict[str, dict]) -> str:
     notes: dict[str, dict[str, str]] = {}
     flags_of: dict[tuple[str, str], list[str]] = {}
     for f in sorted((ROOT / "cases").rglob("*.json")):
+        if f.parent.name == "numbers":      # number-token vectors: only meaningful sent as written
+            continue
         doc = json.loads(f.read_text())
         notes.setdefault(doc["op"], {}).update(doc.get("notes", {}))
         for c in doc["cases"]:

@@ -18,7 +18,16 @@ static cgref::Window window(const json &v) {
 
 static json outcode(const json &args) {
     try {
-        return cgref::outcode(point(args.at("point")), window(args.at("window")));
+        cgref::Point2 p = point(args.at("point"));
+        cgref::Window w = window(args.at("window"));
+        // `numbering` is optional, checked after point and window (spec/clip.md#outcode-numbering)
+        cgref::Numbering n = cgref::Numbering::Spec;
+        if (args.contains("numbering")) {
+            const json &v = args.at("numbering");
+            if (v == "lecture") n = cgref::Numbering::Lecture;
+            else if (v != "spec") throw cgspec::SpecError("invalid_argument", "numbering: spec or lecture");
+        }
+        return cgref::renumber_outcode(cgref::outcode(p, w), n);
     } catch (const cgref::CgError &e) {
         throw cgspec::SpecError(e.code, e.what(), e.detail);
     }

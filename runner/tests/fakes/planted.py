@@ -5,10 +5,10 @@ disagreement in any area and writes a regression vector with the oracle's expect
 import os
 import sys
 
-from cgref import driver
+from cgref import driver, protocol
 from cgref.errors import CgError
 
-real_call = driver.call
+real_call = protocol.call
 PLANT_OP = os.environ["PLANT_OP"]
 
 
@@ -19,5 +19,5 @@ def call(op, args):
     return value
 
 
-driver.call = call
+protocol.call = call      # the protocol loop looks its call up at each message
 sys.exit(driver.main())
