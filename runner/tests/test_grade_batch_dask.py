@@ -28,7 +28,9 @@ def test_batch_on_a_local_cluster_gives_the_same_grades(tmp_path):
         (root / name).mkdir(parents=True)
         (root / name / "broken.py").write_text(text)
     py = commands.reference_python_command()
-    args = ["grade", str(root), "--batch", "--impl", f"s={py[0]} {py[1]} {py[2]} broken.py",
+    # broken.py imports the reference, which the sandbox gets as a provided copy
+    args = ["grade", str(root), "--batch", "--impl", f"s={py[0]} broken.py",
+            "--provide", str(commands.reference_provides("python")[0]),
             "--cases", str(CLIP), "--format", "csv", "--quiet"]
     local, dask = tmp_path / "local.csv", tmp_path / "dask.csv"
     assert cgspec_main(args + ["--jobs", "2", "--output", str(local)]) in (0, 1)

@@ -67,7 +67,11 @@ mkdir -p /opt/cgspec
 # the vectors, the rubric and the runner are the grader's alone: where the sandbox has no mount
 # namespace its uid must not read them
 chmod -R go-rwx "$AG/source"
-"$AG/source/.venv/bin/cgspec" --version
+# the install works: the runner's version, and its grading commands on the zip's spec (as
+# run_autograder reads it; `cgspec --version` would want the public vectors, which a zip of
+# private ones does not carry)
+"$AG/source/.venv/bin/python" -c 'import cgspec; print("cgspec runner", cgspec.__version__)'
+CGSPEC_ROOT="$SRC" "$AG/source/.venv/bin/cgspec" grade --help >/dev/null
 """
 
 RUN = """#!/usr/bin/env bash

@@ -121,7 +121,10 @@ def grade_submission(label: str, command: Union[str, Sequence[str]], submission:
         for ph in phases:
             if not ph:
                 continue
-            settings = Settings(level=rubric.level, timeout=opts.limits.timeout,
+            # max_failed_sessions=0: a grade never gives up on a program. A bug that crashes on ten
+            # vectors in a row (one op's, in file order) must not cost the points of every vector
+            # after them; the whole-run timeout and the time budget bound what a broken program costs.
+            settings = Settings(level=rubric.level, timeout=opts.limits.timeout, max_failed_sessions=0,
                                 start_timeout=max(opts.limits.timeout, opts.limits.start_timeout), window=opts.window,
                                 run_timeout=max(0.1, deadline - time.monotonic()),
                                 output_limit=int(opts.limits.output_mb * 1024 * 1024) if opts.sandbox else None)

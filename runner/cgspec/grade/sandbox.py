@@ -792,7 +792,9 @@ class Sandbox:
         if self.namespaces:
             out.append("namespaces (bubblewrap: user, mount, pid, net, ipc)")
         if self.uid is not None:
-            out.append(f"dedicated uid {self.uid}")
+            # no number: it is drawn at random for each sandbox, and the layers are provenance
+            # that must read the same for the same grading (describe()["user"] has the uid)
+            out.append("dedicated uid")
         if self.netns and not self.namespaces:
             out.append("network namespace (" + ("unshare CLONE_NEWNET" if self.net_route == "netns"
                                                 else "unshare -U -n") + ")")

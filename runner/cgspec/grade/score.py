@@ -136,17 +136,26 @@ def score_items(rubric: Rubric, by_item: dict[int, list[CaseResult]]) -> tuple[l
 
 def detect_could_not_run(results: list[CaseResult], first_shown: bool = True) -> Optional[tuple[str, CaseResult]]:
     """A run that never got one well-formed answer: every case crashed, timed out or broke the
-    protocol. (reason, the first case) or None."""
-    if not results or not all(r.outcome in BROKEN for r in results):
+    protocol, or was not run because the runner gave up on the program after such failures.
+    (reason, the first case) or None."""
+    if not results or not all(r.outcome in BROKEN + ("not-run",) for r in results):
         return None
-    first = results[0]
-    kinds = Counter(r.outcome for r in results)
+    tried = [r for r in results if r.outcome != "not-run"]
+    if not tried:           # nothing was tried: not a verdict on the program
+        return None
+    first = tried[0]
+    kinds = Counter(r.outcome for r in tried)
+    skipped = len(results) - len(tried)
     if len(kinds) == 1:
         what = {"crash": "crashed", "timeout": "timed out", "protocol-error": "broke the protocol"}[first.outcome]
-        reason = f"the program {what} on every one of the {len(results)} vectors"
+        reason = (f"the program {what} on every one of the {len(tried)} vectors it was given" if skipped else
+                  f"the program {what} on every one of the {len(results)} vectors")
     else:
-        reason = (f"the program answered none of the {len(results)} vectors ("
-                  + ", ".join(f"{n} {k}" for k, n in kinds.most_common()) + ")")
+        reason = (f"the program answered none of the {len(tried)} vectors it was given (" if skipped else
+                  f"the program answered none of the {len(results)} vectors (") \
+            + ", ".join(f"{n} {k}" for k, n in kinds.most_common()) + ")"
+    if skipped:
+        reason += f"; the runner gave up on it and did not run the other {skipped}"
     if first.note and first_shown:      # a hidden vector's note may quote the program, which saw its args
         reason += f"; first: {first.note}"
     return reason, first

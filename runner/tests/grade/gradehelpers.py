@@ -110,7 +110,8 @@ def private_vectors() -> dict:
         if "expect" not in c or not all(isinstance(v, float) and abs(v) < 1e6 and (v + 1024) - 1024 == v
                                         for v in vals):
             continue
-        moved = {"point": [v + 1024 for v in a["point"]], "window": {k: v + 1024 for k, v in a["window"].items()}}
+        # every other argument (the bit numbering) is kept: it changes the expected outcode
+        moved = {**a, "point": [v + 1024 for v in a["point"]], "window": {k: v + 1024 for k, v in a["window"].items()}}
         out.append({"id": "private/" + c["id"], "provenance": "hand", "args": moved, "expect": c["expect"],
                     "description": f"{c['id']} moved by (1024, 1024)"})
     return {**doc, "cases": out}

@@ -250,6 +250,45 @@ def test_could_not_run_gives_a_visible_zero_point_test_with_the_reason(tmp_path,
         assert "booting" in first["output"]          # the program's own stderr
 
 
+def test_a_grade_never_gives_up_on_a_program_that_crashes_on_one_op(tmp_path):
+    # `cgspec run` gives up after ten failed sessions in a row; a grade must not: this program
+    # crashes on every outcode vector (all first in file order, each one a failed session) and is
+    # right on every Cohen-Sutherland vector after them, which must all be run and scored
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    (sub / "crashop.py").write_text(
+        "import os, sys\nfrom cgref import protocol\nfrom cgref.driver import main\nanswer = protocol.answer\n"
+        "protocol.answer = lambda m: os._exit(3) if m.get('op') == 'clip.outcode' else answer(m)\n"
+        "sys.exit(main())\n")
+    files = [CASES / "clip" / "outcode.json", CASES / "clip" / "cohen_sutherland.json"]
+    cases = load_cases(files)
+    n_outcode = sum(c.op == "clip.outcode" for c in cases)
+    assert n_outcode > 10 and [c.op for c in cases[:n_outcode]] == ["clip.outcode"] * n_outcode
+    rpath = tmp_path / "rubric.toml"
+    rpath.write_text('[[items]]\nop = "clip.outcode"\npoints = 10\n[[items]]\nop = "clip.cohen_sutherland"\npoints = 10\n')
+    py = commands.reference_python_command()
+    g = grade_submission("student", f"{py[0]} crashop.py", sub, cases, files, load_rubric(rpath),
+                         GradeOptions(provide=CGREF))
+    assert g.gradable, g.could_not_run
+    outcode, cs = g.items
+    assert outcode.counts == {"crash": n_outcode} and outcode.score == 0
+    assert cs.full and cs.score == 10 and cs.counts["not-run"] == 0
+
+
+def test_could_not_run_counts_vectors_the_runner_gave_up_on_as_not_answered():
+    from cgspec.grade.score import detect_could_not_run
+    from cgspec.run import CaseResult
+    cs = load_cases([CASES / "clip" / "outcode.json"])[:5]
+    crashed = [CaseResult("s", c, "crash", note="boom") for c in cs[:3]]
+    skipped = [CaseResult("s", c, "not-run", note="not run: the runner gave up") for c in cs[3:]]
+    reason, first = detect_could_not_run(crashed + skipped)
+    assert first is crashed[0]
+    assert reason == ("the program crashed on every one of the 3 vectors it was given; the runner gave up on it "
+                      "and did not run the other 2; first: boom")
+    assert detect_could_not_run(crashed + skipped + [CaseResult("s", cs[0], "fail")]) is None
+    assert detect_could_not_run(skipped) is None        # nothing tried: no verdict on the program
+
+
 def test_a_sandbox_refusal_still_writes_a_report(tmp_path, monkeypatch):
     # no namespaces and no uid to switch to: the answers would be readable, so the grader refuses
     monkeypatch.setenv("CGSPEC_SANDBOX_DENY", "namespaces,uid")
