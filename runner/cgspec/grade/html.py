@@ -163,7 +163,7 @@ def case_html(r: dict[str, Any]) -> str:
     return "".join(parts)
 
 
-# --- pictures of failing cases (issue 12): what is easier to see than to read ---------------
+# --- pictures of failing cases: what is easier to see than to read ---------------
 
 CLIP_OPS = ("clip.cs_classify", "clip.cohen_sutherland", "clip.lb_pq", "clip.liang_barsky", "clip.outcode")
 SWATCH_COLOURS = {"red": (1.0, 0.0, 0.0), "blue": (0.0, 0.0, 1.0), "cyan": (0.0, 1.0, 1.0), "magenta": (1.0, 0.0, 1.0)}
