@@ -79,6 +79,88 @@ def _platform(a: argparse.Namespace) -> None:
         a.submission = a.submission or str(base / "student")
         a.output = a.output or str(base / "results" / "results.json")
         a.format = "prairielearn"
+        _prairielearn_data(a, base)
+
+
+PL_SETTINGS = ("impl", "build", "rubric", "level", "op")
+
+
+def _prairielearn_settings(doc) -> dict:
+    """The settings in data.json's params.cgspec (spec/grading.md#prairielearn), checked: a
+    typo must not silently grade by the defaults. ValueError names the problem."""
+    if not isinstance(doc, dict):
+        raise ValueError("it is not a JSON object")
+    params = doc.get("params", {})
+    if not isinstance(params, dict):
+        raise ValueError("params is not an object")
+    cg = params.get("cgspec", {})
+    if not isinstance(cg, dict):
+        raise ValueError("params.cgspec is not an object")
+    unknown = sorted(set(cg) - set(PL_SETTINGS))
+    if unknown:
+        raise ValueError(f"params.cgspec has unknown keys {', '.join(unknown)} (known: {', '.join(PL_SETTINGS)})")
+    for key in ("impl", "build", "rubric"):
+        if key in cg and not (isinstance(cg[key], str) and cg[key].strip()):
+            raise ValueError(f"params.cgspec.{key} is not a non-empty string")
+    if "level" in cg and cg["level"] not in ("strict", "tolerant"):
+        raise ValueError(f"params.cgspec.level is {cg['level']!r}, not \"strict\" or \"tolerant\"")
+    if "op" in cg:
+        ops = [cg["op"]] if isinstance(cg["op"], str) else cg["op"]
+        if not (isinstance(ops, list) and ops and all(isinstance(o, str) and o for o in ops)):
+            raise ValueError("params.cgspec.op is not an op glob or a non-empty list of them")
+        cg = {**cg, "op": ops}
+    return cg
+
+
+def _prairielearn_data(a: argparse.Namespace, base: Path) -> None:
+    """PrairieLearn's BASE/data/data.json: what params.cgspec sets, where the command line does
+    not (a.platform_data records what happened; a.platform_data_error is the grader's mistake)."""
+    path = base / "data" / "data.json"
+    a.platform_data_error = None
+    if not path.is_file():
+        a.platform_data = f"{path}: absent"
+        return
+    try:
+        cg = _prairielearn_settings(json.loads(path.read_text(encoding="utf-8")))
+    except (OSError, ValueError) as e:      # JSONDecodeError and UnicodeDecodeError are ValueErrors
+        a.platform_data = f"{path}: not usable"
+        a.platform_data_error = f"PrairieLearn's {path} is not usable: {e}"
+        return
+    taken, overridden = [], []
+    for key in PL_SETTINGS:
+        if key not in cg:
+            continue
+        if getattr(a, key):                 # the command line wins
+            overridden.append(key)
+        elif key == "impl":
+            a.impl = [cg["impl"]]
+        elif key == "rubric":               # relative to the PrairieLearn root, like serverFilesCourse/
+            a.rubric = str(base / cg["rubric"])
+        else:
+            setattr(a, key, cg[key])
+        if key not in overridden:
+            taken.append(key)
+    a.platform_data = (f"{path}: read; params.cgspec gave " + (", ".join(taken) or "nothing")
+                       + (f" (the command line's {', '.join(overridden)} kept)" if overridden else ""))
+
+
+def _stamp(a: argparse.Namespace, g: Grade) -> Grade:
+    """The platform's data file, in the provenance, when the platform has one."""
+    if getattr(a, "platform_data", None):
+        g.provenance["platform_data"] = a.platform_data
+    return g
+
+
+def _grader_mistake(a: argparse.Namespace, label: str, command, reason: str, title: str, source: str = "") -> int:
+    """The grader's own mistake (an invalid rubric or platform data): exit 2, and still a
+    report, so the platform shows the reason instead of a silent zero."""
+    print(f"cgspec grade: {reason}", file=sys.stderr)
+    bad = Rubric(title, "strict", [], source=source)
+    g = _stamp(a, Grade(label, command if isinstance(command, str) else " ".join(command), a.submission, bad, [],
+                        provenance("", [], bad, a.seed, "strict"), could_not_run=reason))
+    if a.format != "text" and not a.batch:
+        _write(render(g, a.format), a.output, a.format)
+    return 2
 
 
 def _watchdog(a: argparse.Namespace, label: str, command, rubric: Rubric, files) -> threading.Timer:
@@ -92,10 +174,10 @@ def _watchdog(a: argparse.Namespace, label: str, command, rubric: Rubric, files)
             except Exception:       # noqa: BLE001 - the report matters more
                 pass
         cmd = command if isinstance(command, str) else " ".join(command)
-        g = Grade(label, cmd, a.submission, rubric, [], provenance("", [str(f) for f in files], rubric, a.seed,
-                                                                   rubric.level),
-                  could_not_run=f"time limit reached: the grader's time budget of {a.time_budget:g} s ran out "
-                                "before the grading finished")
+        prov = provenance("", [str(f) for f in files], rubric, a.seed, rubric.level)
+        g = _stamp(a, Grade(label, cmd, a.submission, rubric, [], prov,
+                            could_not_run=f"time limit reached: the grader's time budget of {a.time_budget:g} s "
+                                          "ran out before the grading finished"))
         if a.output:
             Path(a.output).parent.mkdir(parents=True, exist_ok=True)
             Path(a.output).write_text(render(g, a.format if a.format != "text" else "json"), encoding="utf-8")
@@ -111,6 +193,9 @@ def cmd_grade(a: argparse.Namespace) -> int:
     err = Console(stderr=True, highlight=False)
     _platform(a)
     started = time.monotonic()
+    if getattr(a, "platform_data_error", None):
+        return _grader_mistake(a, "submission", a.impl[0] if a.impl else "", a.platform_data_error,
+                               "invalid platform data")
     if len(a.impl) != 1:
         print("cgspec grade: give exactly one --impl (LABEL=COMMAND, or python/cpp/rust)", file=sys.stderr)
         return 2
@@ -136,14 +221,8 @@ def cmd_grade(a: argparse.Namespace) -> int:
     try:
         rubric = load_rubric(a.rubric)
     except RubricError as e:
-        # still a report, so the platform shows the reason instead of a silent zero
-        print(f"cgspec grade: {e}", file=sys.stderr)
-        bad = Rubric("invalid rubric", "strict", [], source=str(a.rubric))
-        g = Grade(label, command if isinstance(command, str) else " ".join(command), a.submission, bad, [],
-                  provenance("", [], bad, a.seed, "strict"), could_not_run=f"the grader's rubric is invalid: {e}")
-        if a.format != "text" and not a.batch:
-            _write(render(g, a.format), a.output, a.format)
-        return 2
+        return _grader_mistake(a, label, command, f"the grader's rubric is invalid: {e}",
+                               "invalid rubric", str(a.rubric))
     if a.level:
         rubric.level = a.level
     if a.op:   # --op narrows the rubric too: items of other ops are not this run's business
@@ -182,7 +261,7 @@ def cmd_grade(a: argparse.Namespace) -> int:
         if where and not a.quiet:
             err.print(f"{len(grades)} submissions graded; {a.format} written to {where}", markup=False)
         return 0 if all(g.gradable for g in grades) else 1
-    g = grade_submission(label, command, a.submission, cases, files, rubric, opts)
+    g = _stamp(a, grade_submission(label, command, a.submission, cases, files, rubric, opts))
     if watchdog is not None:
         watchdog.cancel()
     if a.all_formats:
@@ -300,7 +379,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     g.add_argument("--platform", choices=("gradescope", "prairielearn"),
                    help="use the platform's paths: Gradescope /autograder/submission -> /autograder/results/"
                         "results.json (CGSPEC_AUTOGRADER_ROOT), PrairieLearn /grade/student -> "
-                        "/grade/results/results.json (CGSPEC_PRAIRIELEARN_ROOT)")
+                        "/grade/results/results.json (CGSPEC_PRAIRIELEARN_ROOT), settings missing from the "
+                        "command line from /grade/data/data.json's params.cgspec")
     g.add_argument("--time-budget", type=float, metavar="S",
                    help="the whole grading's time: build and run end early enough to write the report in time, "
                         "and a watchdog writes a 'time limit reached' report at S (the autograder: 540)")

@@ -274,6 +274,8 @@ def overall_text(g: Grade) -> str:
                  f"seed {p['seed'] if p['seed'] is not None else 'none'} · Python {p['python']} · started {p['started']}")
     lines.append(f"Vectors sha256 {p['vectors_sha256']} · rubric sha256 {p.get('rubric_sha256') or 'none'}")
     lines.append(f"Sandbox: {p.get('sandbox', 'not set up')}")
+    if p.get("platform_data"):
+        lines.append(f"Platform data: {p['platform_data']}")
     if g.build:
         lines.append(f"Build: `{g.build['command']}`: {g.build['status']} in {g.build['seconds']:.1f} s")
     for n in g.notes:
