@@ -39,7 +39,7 @@ NOBODY = 65534
 MODES = ("root", "root-no-cap-sys-admin", "root-no-namespaces", "user", "user-no-namespaces")
 DEPENDENCIES = ("attr", "attrs", "jsonschema", "jsonschema_specifications", "referencing", "rpds", "rich",
                 "markdown_it", "mdurl", "pygments", "typing_extensions.py", "hypothesis", "sortedcontainers",
-                "_hypothesis_globals.py", "exceptiongroup", "tomli")
+                "_hypothesis_globals.py", "exceptiongroup", "tomli", "orjson")
 GRADE = "import sys; from cgspec.cli import main; sys.exit(main())"
 
 

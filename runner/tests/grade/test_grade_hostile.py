@@ -46,6 +46,8 @@ def ws(tmp_path, install, request):
         pytest.skip("every mode but root: `make grade-attacks` (CGSPEC_HOSTILE_MODES=all)")
     inst, why = install
     if mode not in ("root", "root-no-cap-sys-admin") and inst is None:
+        if os.geteuid() == 0:       # as root every mode can be laid out: a missing one is a defect
+            pytest.fail(f"non-root mode {mode} cannot be laid out: {why}")
         pytest.skip(f"non-root mode: {why}")
     w = workspace(mode, tmp_path, inst)
     (w / "submission").mkdir()
