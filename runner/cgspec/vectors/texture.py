@@ -169,6 +169,11 @@ class OracleDraws:
     oracle: str = FRACTIONS
     keep: Optional[Callable[[dict[str, Any], Any], Optional[str]]] = None
     acceptable: Optional[Callable[[dict[str, Any], Any], Optional[list]]] = None
+    # a family of its own beside an op's main one: its id stem, description, extra flags, count
+    stem: str = "oracle"
+    label: str = "Oracle"
+    flags: tuple[str, ...] = ()
+    count: int = N_ORACLE
 
 
 def oracle_cases(op: str, d: OracleDraws) -> list[dict[str, Any]]:
@@ -176,7 +181,7 @@ def oracle_cases(op: str, d: OracleDraws) -> list[dict[str, Any]]:
     gen = d.draws(r)
     out: list[dict[str, Any]] = []
     draw = 0
-    while len(out) < N_ORACLE:
+    while len(out) < d.count:
         what, args = next(gen)
         draw += 1
         kind, value = O.outcome(op, args)
@@ -188,9 +193,9 @@ def oracle_cases(op: str, d: OracleDraws) -> list[dict[str, Any]]:
             extra = kept
         n = len(out) + 1
         c: dict[str, Any] = {
-            "id": f"{d.prefix}/oracle-{n:04d}",
-            "description": f"Oracle: {what}.",
-            "flags": ["oracle"],
+            "id": f"{d.prefix}/{d.stem}-{n:04d}",
+            "description": f"{d.label}: {what}.",
+            "flags": ["oracle", *d.flags],
             "provenance": "oracle",
             "oracle": d.oracle,
             "derivation": f"random.Random({d.seed}), draw {draw}; expected by cgspec.oracle.texture.evaluate.{extra}",
@@ -203,7 +208,7 @@ def oracle_cases(op: str, d: OracleDraws) -> list[dict[str, Any]]:
             acc = d.acceptable(args, value) if d.acceptable else None
             if acc:
                 c["acceptable"] = acc
-                c["flags"] = ["oracle", "knife-edge"]
+                c["flags"] = ["oracle", *d.flags, "knife-edge"]
         out.append(c)
     return out
 
@@ -211,36 +216,11 @@ def oracle_cases(op: str, d: OracleDraws) -> list[dict[str, Any]]:
 N_TILE_ORIENTED = 60
 
 
-def stretch_tile_cases() -> list[dict[str, Any]]:
-    """texture.stretch with orientation "tile": a family of its own (its own seed and ids), so
-    that the published stretch/oracle-* cases keep their draws."""
-    seed = DRAWS["texture.stretch"].seed + 1
-    r = random.Random(seed)
-    gen = gen_stretch(r)
-    out: list[dict[str, Any]] = []
-    draw = 0
-    while len(out) < N_TILE_ORIENTED:
-        what, args = next(gen)
-        draw += 1
-        args = dict(args, orientation="tile")
-        kind, value = O.outcome("texture.stretch", args)
-        c: dict[str, Any] = {
-            "id": f"stretch/tile-oracle-{len(out) + 1:04d}",
-            "description": f"Oracle, orientation tile (row 0 along ymin): {what}.",
-            "flags": ["oracle", "orientation-tile"], "provenance": "oracle", "oracle": FRACTIONS,
-            "derivation": f"random.Random({seed}), draw {draw}; expected by cgspec.oracle.texture.evaluate.",
-            "args": args,
-        }
-        if kind == "error":
-            c["expect_error"] = value
-        else:
-            c["expect"] = value
-            acc = stretch_acceptable(args, value)
-            if acc:
-                c["acceptable"] = acc
-                c["flags"] = ["oracle", "orientation-tile", "knife-edge"]
-        out.append(c)
-    return out
+def gen_stretch_tile(r: random.Random) -> Iterator[tuple[str, dict[str, Any]]]:
+    for what, args in gen_stretch(r):
+        yield what, dict(args, orientation="tile")
+
+
 
 
 def area_case_files(folder: str, draws: dict[str, OracleDraws]) -> list[CaseFile]:
@@ -251,7 +231,7 @@ def area_case_files(folder: str, draws: dict[str, OracleDraws]) -> list[CaseFile
             continue
         cases = list(hand) + oracle_cases(op, draws[op])
         if op == "texture.stretch":
-            cases += stretch_tile_cases()
+            cases += oracle_cases(op, STRETCH_TILE)
         merged = dict(notes)
         merged.update(ORACLE_NOTES)
         if any("knife-edge" in c.get("flags", []) for c in cases) and "knife-edge" not in merged:
@@ -268,6 +248,12 @@ DRAWS = {
     "texture.stretch": OracleDraws(4104, "stretch", gen_stretch, acceptable=stretch_acceptable),
     "texture.sample": OracleDraws(4105, "sample", gen_sample),
 }
+
+# texture.stretch with orientation "tile": a family of its own (its own seed and ids), so
+# that the published stretch/oracle-* cases keep their draws
+STRETCH_TILE = OracleDraws(DRAWS["texture.stretch"].seed + 1, "stretch", gen_stretch_tile,
+                           acceptable=stretch_acceptable, stem="tile-oracle", label="Oracle, orientation tile (row 0 along ymin)",
+                           flags=("orientation-tile",), count=N_TILE_ORIENTED)
 
 
 def case_files() -> list[CaseFile]:
