@@ -72,7 +72,12 @@ fn read_json(path: &Path) -> Result<Json, String> {
     serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-fn json_files(path: &Path, out: &mut Vec<PathBuf>) {
+/// Every `*.json` file under `path` (or `path` itself), in a stable order.
+pub fn json_files(path: &Path, out: &mut Vec<PathBuf>) {
+    if path.is_file() {
+        out.push(path.to_path_buf());
+        return;
+    }
     let Ok(entries) = std::fs::read_dir(path) else { return };
     let mut entries: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
     entries.sort();

@@ -2,7 +2,7 @@
 //! Only shapes are checked here; the value rules and their order are
 //! `render::check_scene`'s.
 
-use super::codec::{arg, as_enum, as_image, as_int, as_number, as_vector, as_window, number, vec3};
+use super::codec::{arg, as_enum, as_image, as_int, as_number, as_vector, as_window, number};
 use super::OpTable;
 use cgref::bump::{Edge, FrameParams, Pattern, Surface};
 use cgref::clip::{Point2, Window};
